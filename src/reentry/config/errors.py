@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from reentry.errors import ReentryError
 
-class CaseFileError(ValueError):
+
+class CaseFileError(ReentryError, ValueError):
     """A case file that cannot be used: one line naming the file, the key path, the value and what was
     expected."""
 

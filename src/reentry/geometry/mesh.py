@@ -19,12 +19,10 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from reentry.errors import MeshError
+
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
-
-
-class MeshError(ValueError):
-    """A mesh that cannot be used (empty, NaN coordinates, open where it must be closed, ...)."""
 
 
 @dataclass(frozen=True)
