@@ -9,7 +9,7 @@ import warnings
 import numpy as np
 import pytest
 
-from reentry.config import CaseFileError
+from reentry.errors import InputError, MeshError, ParameterError
 from reentry.geometry import FAMILIES, build_family
 
 VEHICLES = ("glider", "hypersonic_xv", "starship", "space_rescue", "launcher")
@@ -40,7 +40,7 @@ def test_registry_matches_the_case_file_schema():
 @pytest.mark.parametrize("name", FAMILIES)
 def test_defaults_are_inside_the_bounds_and_build(name):
     fam = FAMILIES[name]
-    fam.parameters.model_validate(fam.defaults().model_dump())
+    assert fam.parameters.from_mapping(fam.defaults().as_dict()) == fam.defaults()
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         _valid(fam.build())
@@ -61,10 +61,10 @@ def test_property_sampled_parameters_give_valid_meshes(name):
             with warnings.catch_warnings():
                 warnings.simplefilter("error")
                 mesh = fam.build(values)
-        except CaseFileError as exc:
+        except InputError as exc:
             msg = str(exc)
-            assert "\n" not in msg and "vehicle.parameters" in msg
-            assert any(k in msg for k in bounds), msg
+            assert "\n" not in msg
+            assert exc.name in bounds or any(k in msg for k in bounds), msg
             refused += 1
             continue
         _valid(mesh)
@@ -182,9 +182,14 @@ def test_launcher_table_1_of_004():
 @pytest.mark.parametrize(
     ("name", "values", "fragment"),
     [
-        ("glider", {"span_m": 30.0}, "vehicle.parameters.span_m: Input should be less than or equal to 11"),
-        ("glider", {"nose_radius_m": float("nan")}, "vehicle.parameters.nose_radius_m"),
-        ("glider", {"wingspan": 8.0}, "vehicle.parameters.wingspan: unknown key"),
+        ("glider", {"span_m": 30.0}, "span_m: 30 is outside [5, 11]"),
+        ("glider", {"nose_radius_m": float("nan")}, "nose_radius_m: nan is not a finite number"),
+        ("glider", {"wingspan": 8.0}, "wingspan: unknown parameter"),
+        ("glider", {"span_m": "wide"}, "span_m: expected a number, got 'wide'"),
+        ("glider", {"span_m": True}, "span_m: expected a number, got True"),
+        ("starship", {"n_theta": 40.5}, "n_theta: expected a whole number, got 40.5"),
+        ("starship", {"dorsal_fin": 1}, "dorsal_fin: expected true or false, got 1"),
+        ("sphere", {"radius_m": 0.0}, "radius_m: 0 is outside (0, 1000]"),
         (
             "glider",
             {
@@ -195,9 +200,9 @@ def test_launcher_table_1_of_004():
                 "nose_radius_m": 0.5,
                 "nose_blend": 3.0,
             },
-            "span_m 5.0 is too small",
+            "span_m: 5.0 is too small",
         ),
-        ("starship", {"rear_fin_deg": 150.0}, "rear_fin_deg"),
+        ("starship", {"rear_fin_deg": 150.0}, "rear_fin_deg: 150 is outside [-60, 120]"),
         (
             "starship",
             {"body_length_m": 48.0, "rear_fin_x_m": 39.0, "rear_root_chord_m": 12.0},
@@ -209,6 +214,8 @@ def test_launcher_table_1_of_004():
     ],
 )
 def test_bad_parameters_give_one_line_naming_the_parameter(name, values, fragment):
-    with pytest.raises(CaseFileError) as err:
+    with pytest.raises((ParameterError, MeshError)) as err:
         build_family(name, values)
     assert fragment in str(err.value) and "\n" not in str(err.value)
+    if isinstance(err.value, ParameterError):
+        assert err.value.name == fragment.split(":")[0] or err.value.name in str(err.value)

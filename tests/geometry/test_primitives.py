@@ -49,7 +49,7 @@ def _ogive_exact(length, radius):
 
 
 def _capsule_exact(rn, rm, rs, lr, th_deg):
-    s = capsule_shape(rn, rm, rs, lr, th_deg)
+    s = capsule_shape(rn, rm, rs, lr, math.radians(th_deg))
     phi, th = s.sphere_angle, math.radians(th_deg)
     _, rc = s.torus_center
     (_, r0), (_, r1) = s.rear_start, s.rear_end
@@ -75,7 +75,10 @@ CASES = {
         (math.pi * 0.6 * (0.6 + math.hypot(2.0, 0.6)), math.pi * 0.36 * 2 / 3),
     ),
     "cylinder": (lambda n: cylinder(0.5, 3.0, n), (2 * math.pi * 0.5 * 3.5, math.pi * 0.25 * 3.0)),
-    "sphere_cone": (lambda n: sphere_cone(0.4, 12.0, 1.0, n), _sphere_cone_exact(0.4, 12.0, 1.0)),
+    "sphere_cone": (
+        lambda n: sphere_cone(0.4, math.radians(12.0), 1.0, n),
+        _sphere_cone_exact(0.4, 12.0, 1.0),
+    ),
     "ogive": (lambda n: ogive(3.0, 0.5, n), _ogive_exact(3.0, 0.5)),
     "ellipsoid": (lambda n: ellipsoid((3.0, 1.0, 1.0), n), (_spheroid_area(3.0, 1.0), 4 / 3 * math.pi * 3.0)),
     "capsule": (lambda n: capsule(n_theta=n), _capsule_exact(4.694, 1.956, 0.196, 2.662, 33.0)),
@@ -106,7 +109,7 @@ def test_general_ellipsoid_volume():
 def test_flat_plate_and_wedge_are_exact_at_any_resolution(panel):
     p = flat_plate(2.0, 1.0, 0.05, panel)
     assert p.is_closed and p.volume == pytest.approx(0.1) and p.wetted_area == pytest.approx(4.0 + 2 * 0.15)
-    w = wedge(1.5, 0.8, 8.0, panel)
+    w = wedge(1.5, 0.8, math.radians(8.0), panel)
     t = math.tan(math.radians(8.0))
     assert w.is_closed and w.is_consistently_oriented
     assert w.volume == pytest.approx(1.5**2 * t * 0.8)
@@ -128,12 +131,15 @@ def test_tags_and_reference_quantities():
         (lambda: sphere(-1.0), "radius must be a positive number"),
         (lambda: sphere(1.0, 2), "n_theta must be an integer >= 3"),
         (lambda: cone(float("nan"), 1.0), "length must be a positive number"),
-        (lambda: sphere_cone(1.0, 10.0, 0.5), "base_radius 0.5 must exceed"),
-        (lambda: sphere_cone(1.0, 95.0, 2.0), "half_angle_deg"),
+        (lambda: sphere_cone(1.0, math.radians(10.0), 0.5), "base_radius 0.5 must exceed"),
+        (
+            lambda: sphere_cone(1.0, math.radians(95.0), 2.0),
+            "half_angle must be between 0 and 90 deg, got 95 deg",
+        ),
         (lambda: capsule(shoulder_radius_m=3.0), "shoulder_radius_m 3.0 must be smaller than max_radius_m"),
         (lambda: capsule(max_radius_m=5.0), "max_radius_m 5.0 cannot exceed nose_radius_m"),
         (lambda: capsule(rear_length_m=10.0), "rear_length_m 10.0"),
-        (lambda: wedge(half_angle_deg=70.0), "half_angle_deg"),
+        (lambda: wedge(half_angle=math.radians(70.0)), "half_angle must be between 0 and 60 deg, got 70 deg"),
     ],
 )
 def test_bad_parameters_name_the_parameter(call, message):

@@ -84,7 +84,7 @@ def test_tangent_wedge_equals_oblique_shock(mach, theta_deg):
 
 
 def test_wedge_mesh_surface_pressure_is_the_oblique_shock_value():
-    w = wedge(1.0, 1.0, 10.0, 0.2)
+    w = wedge(1.0, 1.0, math.radians(10.0), 0.2)
     model = PressureModel(SurfaceMethods("tangent_wedge", "zero"), base_tags=NO_BASE)
     from reentry.aero import pressure_coefficients
 

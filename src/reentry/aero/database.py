@@ -30,6 +30,8 @@ from reentry.aero.coefficients import BODY_KEYS, AeroCoefficients, FlightConditi
 from reentry.aero.inclination import _method_groups, inclination_coefficients
 from reentry.aero.model import FrictionModel, PressureModel
 from reentry.aero.pressure import base_cp
+from reentry.aero.regimes import MultiRegimeModel
+from reentry.geometry.families import build_family
 from reentry.geometry.mesh import Mesh, Reference
 
 FloatArray = NDArray[np.float64]
@@ -138,8 +140,6 @@ def evaluate_mesh(
     regime (panel method, transonic blend, inclination methods); otherwise by inclination methods."""
     ref = reference or mesh.reference
     if regimes is not None:
-        from reentry.aero.regimes import MultiRegimeModel
-
         c = MultiRegimeModel(mesh, model, friction, regimes, ref).coefficients(grid.conditions())
         shape = grid.flight_shape
         return {k: getattr(c, k).reshape(shape) for k in ("CA", "CY", "CN", "Cl", "Cm", "Cn")}
@@ -471,7 +471,5 @@ class FamilyBuilder:
     reference: Reference | None = None
 
     def __call__(self, controls: Mapping[str, float]) -> Mesh:
-        from reentry.geometry import build_family
-
         mesh = build_family(self.name, {**self.parameters, **controls})
         return mesh if self.reference is None else mesh.with_reference(self.reference)

@@ -21,9 +21,9 @@ from numpy.typing import NDArray
 from reentry.aero import gas
 from reentry.aero.model import FrictionModel
 from reentry.atmosphere.base import sutherland_viscosity
+from reentry.constants import AIR_GAS_CONSTANT as R_AIR
 
 FloatArray = NDArray[np.float64]
-R_AIR = 287.053  # specific gas constant of air [J/(kg K)] (US76 R*/M0)
 
 
 def wall_shear(

@@ -15,6 +15,7 @@ from reentry.aero.coefficients import AeroCoefficients, FlightConditions, body_a
 from reentry.aero.friction import wall_shear
 from reentry.aero.model import FrictionModel, PressureModel
 from reentry.aero.pressure import base_cp, panel_cp
+from reentry.atmosphere.us76 import US76_ATMOSPHERE
 from reentry.geometry.mesh import Mesh, MeshError, Reference
 
 FloatArray = NDArray[np.float64]
@@ -75,9 +76,7 @@ def inclination_coefficients(
     if friction is not None:
         if np.any(~np.isfinite(conditions.altitude)):
             raise ValueError("skin friction needs an altitude for every flight condition")
-        if atmosphere is None:
-            from reentry.atmosphere import US76_ATMOSPHERE as atmosphere
-        air = atmosphere(conditions.altitude)
+        air = (atmosphere or US76_ATMOSPHERE)(conditions.altitude)
     na = mesh.area_vectors
     r = mesh.centroids - np.asarray(ref.moment_point)
     rxna = np.cross(r, na)

@@ -16,6 +16,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reentry.aero.coefficients import FlightConditions, body_axes
+from reentry.atmosphere.us76 import US76_ATMOSPHERE
+from reentry.constants import G0
 from reentry.geometry.mesh import Mesh, Reference
 
 FloatArray = NDArray[np.float64]
@@ -54,8 +56,7 @@ def friction_increments(
     """Body-axis coefficient increments (n, 6) — C_A, C_Y, C_N, C_l, C_m, C_n — of the friction drag.
 
     Conditions without an altitude (NaN) use ``default_altitude`` [m] for the Reynolds number."""
-    if atmosphere is None:
-        from reentry.atmosphere import US76_ATMOSPHERE as atmosphere
+    atmosphere = atmosphere or US76_ATMOSPHERE
     wet = ~np.isin(mesh.tags, list(base_tags)) if base_tags else np.ones(mesh.n_panels, bool)
     s_wet = float(mesh.areas[wet].sum())
     centre = (mesh.centroids[wet] * mesh.areas[wet, None]).sum(axis=0) / s_wet
@@ -76,7 +77,7 @@ def touchdown_speed(
     reference_area: float,
     lift_coefficient: ArrayLike,
     density: float = 1.225,
-    g: float = 9.80665,
+    g: float = G0,
 ) -> FloatArray:
     """Speed [m/s] at which lift carries the weight, V = √(2 m g / (ρ S C_L)) (000's V_td; sea level by
     default). NaN where C_L ≤ 0 (no lift to land on)."""

@@ -3,9 +3,13 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
-from reentry.aero.pressure import COMPRESSION, EXPANSION
+from reentry.aero.names import COMPRESSION_METHODS as COMPRESSION
+from reentry.aero.names import EXPANSION_METHODS as EXPANSION
+from reentry.aero.names import FRICTION_STATES, METHOD_PRESETS
+from reentry.aero.options import PotentialOptions, RegimeBand, RegimeOptions
 
 
 @dataclass(frozen=True)
@@ -43,7 +47,7 @@ class FrictionModel:
             raise ValueError(f"wall temperature must be positive, got {self.wall_temperature}")
         if not self.transition_reynolds > 0.0:
             raise ValueError(f"transition Reynolds number must be positive, got {self.transition_reynolds}")
-        if self.state not in ("transition", "laminar", "turbulent"):
+        if self.state not in FRICTION_STATES:
             raise ValueError(f"friction state must be transition, laminar or turbulent, got {self.state!r}")
 
 
@@ -85,7 +89,7 @@ def sim_preset(name: str, nose_tags: tuple[str, ...] = ("nose",)) -> PressureMod
     """000 Table 4: SIM-I (nose modified Newtonian, wing/body tangent cone) and SIM-II (wing/body tangent
     wedge), Prandtl–Meyer on every leeward panel."""
     key = name.upper().replace("_", "-")
-    if key not in ("SIM-I", "SIM-II"):
+    if key not in METHOD_PRESETS:
         raise ValueError(f"unknown method preset {name!r}; expected SIM-I or SIM-II")
     body = "tangent_cone" if key == "SIM-I" else "tangent_wedge"
     return PressureModel(
@@ -110,17 +114,14 @@ def models_from_spec(spec) -> tuple[PressureModel, FrictionModel | None]:
 
 
 def regime_options_from_spec(spec):
-    """:class:`~reentry.aero.regimes.RegimeOptions` from a vehicle's ``[vehicle.aero]`` table."""
-    from reentry.aero.potential import PotentialOptions
-    from reentry.aero.regimes import RegimeBand, RegimeOptions
-
+    """:class:`~reentry.aero.options.RegimeOptions` from a vehicle's ``[vehicle.aero]`` table."""
     return RegimeOptions(
         spec.subsonic_mach_max,
         spec.supersonic_mach_min,
         tuple(RegimeBand(b.mach_min, b.mach_max, b.regime) for b in spec.regime_bands),
         PotentialOptions(
             compressibility=spec.compressibility,
-            trailing_edge_angle_deg=spec.trailing_edge_angle_deg,
+            trailing_edge_angle=math.radians(spec.trailing_edge_angle_deg),
             wake_tags=tuple(spec.wake_tags),
             base_tags=tuple(spec.base_tags) if spec.base_wake else (),
         ),

@@ -37,58 +37,15 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 import scipy.sparse as sp
-from numba import njit, prange
 from numpy.typing import ArrayLike, NDArray
 
 from reentry.aero.coefficients import AeroCoefficients, FlightConditions, body_axes
+from reentry.aero.options import GOTHERT_BETA_NODES, PotentialOptions
+from reentry.aero.panel_kernels import _flat_panels, _influence
+from reentry.aero.pressure import base_cp
 from reentry.geometry.mesh import Mesh, MeshError, Reference
 
 FloatArray = NDArray[np.float64]
-FOUR_PI = 4.0 * math.pi
-COMPRESSIBILITY = ("gothert", "prandtl_glauert", "karman_tsien", "none")
-MAX_PANELS = 12_000  # a dense 12,000² matrix is 1.15 GB; beyond that ask for a coarser mesh
-
-
-@dataclass(frozen=True)
-class PotentialOptions:
-    """Settings of the panel method.
-
-    compressibility: ``prandtl_glauert``, ``karman_tsien`` or ``none``; mach_limit: highest Mach number
-    accepted (the corrections fail as M → 1); trailing_edge_angle_deg: an edge is a trailing edge when
-    the normals of its two panels differ by more than this (a thin edge that folds back) and both
-    panels lie ahead of it; wake_tags: only edges between panels with these tags shed a wake (empty:
-    any); wake_length: wake length in reference lengths; base_tags: panels of blunt flat-bottomed bases
-    whose lower rim sheds a wake as a thick trailing edge (default none: on a body of revolution it
-    over-predicts lift); far_field: distance in panel diameters beyond
-    which point-singularity approximations are used; max_panels: refuse larger meshes (dense matrices);
-    max_aspect_ratio: panels with (longest edge)² / area above it are slivers whose μ is the mean of
-    their neighbours' instead of a collocation equation of their own.
-    """
-
-    compressibility: str = "prandtl_glauert"
-    mach_limit: float = 0.95
-    trailing_edge_angle_deg: float = 100.0
-    wake_tags: tuple[str, ...] = ()
-    wake_length: float = 30.0
-    base_tags: tuple[str, ...] = ()
-    far_field: float = 6.0
-    max_panels: int = MAX_PANELS
-    max_aspect_ratio: float = 200.0
-
-    def __post_init__(self) -> None:
-        if self.compressibility not in COMPRESSIBILITY:
-            raise ValueError(
-                f"unknown compressibility correction {self.compressibility!r}; expected one of "
-                + ", ".join(COMPRESSIBILITY)
-            )
-        if not 0.0 < self.mach_limit < 1.0:
-            raise ValueError(f"potential mach_limit must be in (0, 1), got {self.mach_limit}")
-        if not 60.0 <= self.trailing_edge_angle_deg < 180.0:
-            raise ValueError(
-                f"trailing_edge_angle_deg must be in [60, 180), got {self.trailing_edge_angle_deg}"
-            )
-        if not self.wake_length > 0.0 or not self.far_field >= 2.0:
-            raise ValueError("wake_length must be positive and far_field at least 2 panel diameters")
 
 
 @dataclass(frozen=True)
@@ -104,120 +61,7 @@ class TrailingEdges:
         return int(self.upper.size)
 
 
-# ---------------------------------------------------------------------------------------------- kernels
-
-
-@njit(cache=True, inline="always")
-def _solid_angle_triangle(px, py, pz, a, b, c):
-    """Signed solid angle of triangle (a, b, c) seen from P (Van Oosterom & Strackee); negative when P is
-    on the side the right-handed normal (b − a) × (c − a) points to."""
-    r1x, r1y, r1z = a[0] - px, a[1] - py, a[2] - pz
-    r2x, r2y, r2z = b[0] - px, b[1] - py, b[2] - pz
-    r3x, r3y, r3z = c[0] - px, c[1] - py, c[2] - pz
-    l1 = math.sqrt(r1x * r1x + r1y * r1y + r1z * r1z)
-    l2 = math.sqrt(r2x * r2x + r2y * r2y + r2z * r2z)
-    l3 = math.sqrt(r3x * r3x + r3y * r3y + r3z * r3z)
-    num = r1x * (r2y * r3z - r2z * r3y) + r1y * (r2z * r3x - r2x * r3z) + r1z * (r2x * r3y - r2y * r3x)
-    d12 = r1x * r2x + r1y * r2y + r1z * r2z
-    d13 = r1x * r3x + r1y * r3y + r1z * r3z
-    d23 = r2x * r3x + r2y * r3y + r2z * r3z
-    den = l1 * l2 * l3 + d12 * l3 + d13 * l2 + d23 * l1
-    return 2.0 * math.atan2(num, den)
-
-
-@njit(cache=True)
-def _panel_integrals(px, py, pz, corners, nv, normal, centroid, self_panel):
-    """(∫ n·(P−q)/r³ dS, ∫ dS/r) of one flat panel with ``nv`` corners (CCW about ``normal``)."""
-    z = (px - centroid[0]) * normal[0] + (py - centroid[1]) * normal[1] + (pz - centroid[2]) * normal[2]
-    if self_panel:
-        omega = 0.0  # the in-plane limit is taken by the caller (±2π)
-    else:
-        omega = _solid_angle_triangle(px, py, pz, corners[0], corners[1], corners[2])
-        if nv == 4:
-            omega += _solid_angle_triangle(px, py, pz, corners[0], corners[2], corners[3])
-    src = 0.0
-    for k in range(nv):
-        a = corners[k]
-        b = corners[(k + 1) % nv]
-        tx, ty, tz = b[0] - a[0], b[1] - a[1], b[2] - a[2]
-        length = math.sqrt(tx * tx + ty * ty + tz * tz)
-        if length < 1e-300:
-            continue
-        tx, ty, tz = tx / length, ty / length, tz / length
-        # in-plane inward normal n × t and the signed distance of P's projection from the edge line
-        ix = normal[1] * tz - normal[2] * ty
-        iy = normal[2] * tx - normal[0] * tz
-        iz = normal[0] * ty - normal[1] * tx
-        delta = (px - a[0]) * ix + (py - a[1]) * iy + (pz - a[2]) * iz
-        ra = math.sqrt((px - a[0]) ** 2 + (py - a[1]) ** 2 + (pz - a[2]) ** 2)
-        rb = math.sqrt((px - b[0]) ** 2 + (py - b[1]) ** 2 + (pz - b[2]) ** 2)
-        s = ra + rb
-        lower = max(s - length, 1e-14 * max(s, 1e-300))
-        src += delta * math.log((s + length) / lower)
-    src += z * omega  # Van Oosterom's sign: z Ω ≤ 0, the −|z| Ω term of Newman
-    return -omega, src
-
-
-@njit(cache=True, parallel=True)
-def _influence(points, corners, nverts, normals, centroids, areas, diameters, far, self_index):
-    """Doublet D (1/4π ∫ n·(P−q)/r³) and source S (−1/4π ∫ 1/r) influence of every panel on every point.
-
-    ``self_index[i]`` is the panel on which point i lies (−1: none); its doublet term is −1/2 (the point
-    approached from inside)."""
-    n_pts = points.shape[0]
-    n_pan = corners.shape[0]
-    dmat = np.empty((n_pts, n_pan))
-    smat = np.empty((n_pts, n_pan))
-    for i in prange(n_pts):
-        px, py, pz = points[i, 0], points[i, 1], points[i, 2]
-        for j in range(n_pan):
-            dx = px - centroids[j, 0]
-            dy = py - centroids[j, 1]
-            dz = pz - centroids[j, 2]
-            r2 = dx * dx + dy * dy + dz * dz
-            if r2 > (far * diameters[j]) ** 2:
-                r = math.sqrt(r2)
-                dmat[i, j] = (
-                    areas[j]
-                    * (dx * normals[j, 0] + dy * normals[j, 1] + dz * normals[j, 2])
-                    / (FOUR_PI * r2 * r)
-                )
-                smat[i, j] = -areas[j] / (FOUR_PI * r)
-            else:
-                own = self_index[i] == j
-                dbl, src = _panel_integrals(px, py, pz, corners[j], nverts[j], normals[j], centroids[j], own)
-                dmat[i, j] = -0.5 if own else dbl / FOUR_PI
-                smat[i, j] = -src / FOUR_PI
-    return dmat, smat
-
-
 # ---------------------------------------------------------------------------------------------- geometry
-
-
-def _flat_panels(mesh: Mesh) -> tuple[FloatArray, NDArray[np.int64], FloatArray, FloatArray]:
-    """Corners projected onto each panel's mean plane (P, 4, 3), corner counts, panel diameters, and the
-    area centroids of the flat panels (the collocation points). The plane passes through the corners'
-    mean and the centroid is that of the flat polygon, so a mirror-image panel (its corners in another
-    order) gives the mirror-image point — a symmetric mesh stays exactly symmetric."""
-    p = mesh.panels
-    corners = mesh.vertices[p]
-    n = mesh.normals
-    tri = mesh.is_triangle
-    base = np.where(tri[:, None], corners[:, :3].mean(axis=1), corners.mean(axis=1))
-    corners = corners - np.einsum("pkj,pj->pk", corners - base[:, None, :], n)[:, :, None] * n[:, None, :]
-    a1 = 0.5 * np.einsum(
-        "pj,pj->p", np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), n
-    )
-    a2 = 0.5 * np.einsum(
-        "pj,pj->p", np.cross(corners[:, 2] - corners[:, 0], corners[:, 3] - corners[:, 0]), n
-    )
-    c1 = (corners[:, 0] + corners[:, 1] + corners[:, 2]) / 3.0
-    c2 = (corners[:, 0] + corners[:, 2] + corners[:, 3]) / 3.0
-    total = np.where(np.abs(a1 + a2) > 0.0, a1 + a2, 1.0)
-    cen = (a1[:, None] * c1 + a2[:, None] * c2) / total[:, None]
-    nverts = np.where(tri, 3, 4).astype(np.int64)
-    diam = np.linalg.norm(corners - cen[:, None, :], axis=2).max(axis=1) * 2.0
-    return np.ascontiguousarray(corners), nverts, diam, np.ascontiguousarray(cen)
 
 
 def _edge_panels(mesh: Mesh) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.intp]]:
@@ -242,12 +86,13 @@ def _edge_panels(mesh: Mesh) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArra
     return pairs, owner[first], owner[first + 1]
 
 
-def trailing_edges(mesh: Mesh, options: PotentialOptions = PotentialOptions()) -> TrailingEdges:
+def trailing_edges(mesh: Mesh, options: PotentialOptions | None = None) -> TrailingEdges:
     """Sharp trailing edges: edges whose two panels' normals differ by more than
-    ``trailing_edge_angle_deg`` (dihedral angle) where the two surfaces end towards the back (the mean
+    ``trailing_edge_angle`` (dihedral angle) where the two surfaces end towards the back (the mean
     direction from their centroids to the edge has an aft component), the fold is convex and the edge
     is not within 25° of streamwise (no side edges, no fin-root junctions), and neither panel faces aft
     within 45° (no base rims). The upper panel is the one whose normal points up (+z)."""
+    options = options or PotentialOptions()
     pairs, p1, p2 = _edge_panels(mesh)
     n = mesh.normals
     c = mesh.centroids
@@ -255,7 +100,7 @@ def trailing_edges(mesh: Mesh, options: PotentialOptions = PotentialOptions()) -
     mid = 0.5 * (v[pairs[:, 0]] + v[pairs[:, 1]])
     direction = v[pairs[:, 1]] - v[pairs[:, 0]]
     direction /= np.linalg.norm(direction, axis=1, keepdims=True)
-    cos_limit = math.cos(math.radians(options.trailing_edge_angle_deg))
+    cos_limit = math.cos(options.trailing_edge_angle)
     # dihedral angle: the normals' components across the edge (a tapering tip tilts both spanwise)
     n1 = n[p1] - np.einsum("ij,ij->i", n[p1], direction)[:, None] * direction
     n2 = n[p2] - np.einsum("ij,ij->i", n[p2], direction)[:, None] * direction
@@ -546,8 +391,6 @@ def potential_coefficients(
     freestream and the moments of the pressure integration are kept."""
     if induced_drag not in ("pressure", "trefftz"):
         raise ValueError(f"induced_drag must be pressure or trefftz, got {induced_drag!r}")
-    from reentry.aero.pressure import base_cp
-
     mesh = solver.mesh
     ref = reference or mesh.reference
     if ref is None:
@@ -581,9 +424,6 @@ def potential_coefficients(
     if base.any():
         out += -base_cp(conditions.mach)[:, None] * basis[base].sum(axis=0)[None, :]
     return AeroCoefficients.from_body(conditions, body_axes(out, ref), ref)
-
-
-GOTHERT_BETA_NODES = (1.0, 0.8, 0.6, 0.4)  # β = √(1 − M²) of the solved bodies: Mach 0, 0.6, 0.8, 0.917
 
 
 def _compressed_directions(directions: FloatArray, beta: float) -> FloatArray:
@@ -705,3 +545,16 @@ class GothertModel:
         scaled = nodes * xs[:, None, None]  # β · sums: nearly constant in β for thin lifting surfaces
         g = np.einsum("ni,inc->nc", weights, scaled[:, inverse.reshape(-1), :])
         return g / b[:, None]
+
+
+__all__ = [
+    "GOTHERT_BETA_NODES",
+    "GothertModel",
+    "PotentialOptions",
+    "PotentialSolution",
+    "PotentialSolver",
+    "TrailingEdges",
+    "compressible_cp",
+    "potential_coefficients",
+    "trailing_edges",
+]

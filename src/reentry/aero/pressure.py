@@ -28,13 +28,14 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reentry.aero import gas
+from reentry.aero.names import COMPRESSION_METHODS, EXPANSION_METHODS
 from reentry.aero.taylor_maccoll import cone_table
 
 FloatArray = NDArray[np.float64]
 Compression = Literal["newtonian", "modified_newtonian", "tangent_wedge", "tangent_cone", "van_dyke"]
 Expansion = Literal["prandtl_meyer", "vacuum", "zero"]
-COMPRESSION = ("newtonian", "modified_newtonian", "tangent_wedge", "tangent_cone", "van_dyke")
-EXPANSION = ("prandtl_meyer", "vacuum", "zero")
+COMPRESSION = COMPRESSION_METHODS
+EXPANSION = EXPANSION_METHODS
 
 _GRID_STEP = np.radians(0.005)
 _N_GRID = round(0.5 * np.pi / _GRID_STEP) + 1

@@ -18,89 +18,81 @@ Per-Mach-band overrides force one regime on a band (``potential`` needs M below 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
-
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from reentry.aero.coefficients import AeroCoefficients, FlightConditions, body_axes
-from reentry.aero.inclination import inclination_coefficients
+from reentry.aero.inclination import inclination_coefficients, pressure_coefficients
 from reentry.aero.lowspeed import friction_increments
 from reentry.aero.model import FrictionModel, PressureModel
-from reentry.aero.potential import (
-    GOTHERT_BETA_NODES,
-    GothertModel,
+from reentry.aero.options import (
+    BLEND_STEP,
+    GOTHERT_MACH_LIMIT,
     PotentialOptions,
+    RegimeBand,
+    RegimeOptions,
+)
+from reentry.aero.potential import (
+    GothertModel,
     PotentialSolver,
+    compressible_cp,
     potential_coefficients,
 )
 from reentry.aero.pressure import base_cp
+from reentry.errors import ParameterError
 from reentry.geometry.mesh import Mesh, MeshError, Reference
 
 FloatArray = NDArray[np.float64]
-REGIMES = ("auto", "potential", "inclination")
 _KEYS = ("CA", "CY", "CN", "Cl", "Cm", "Cn")
-_STEP = 0.005  # Mach step of the central differences at the blend boundaries
-GOTHERT_MACH_LIMIT = float(np.sqrt(1.0 - min(GOTHERT_BETA_NODES) ** 2))
 
 
-@dataclass(frozen=True)
-class RegimeBand:
-    """Force ``regime`` ("potential" or "inclination") for mach_min <= M <= mach_max."""
-
-    mach_min: float
-    mach_max: float
-    regime: str
-
-    def __post_init__(self) -> None:
-        if self.regime not in ("potential", "inclination"):
-            raise ValueError(f"a regime band needs potential or inclination, got {self.regime!r}")
-        if not 0.0 <= self.mach_min < self.mach_max:
-            raise ValueError(
-                f"regime band needs 0 <= mach_min < mach_max, got {self.mach_min}, {self.mach_max}"
-            )
-        if self.regime == "inclination" and self.mach_min <= 1.0:
-            raise ValueError(f"inclination methods need supersonic flow: band from Mach {self.mach_min}")
+def potential_mach_limit(options: PotentialOptions) -> float:
+    """Highest Mach number the panel method accepts with these options (Göthert: its solved range)."""
+    if options.compressibility == "gothert":
+        return min(options.mach_limit, GOTHERT_MACH_LIMIT)
+    return options.mach_limit
 
 
-@dataclass(frozen=True)
-class RegimeOptions:
-    """Regime boundaries (M₁ = subsonic_mach_max, M₂ = supersonic_mach_min), band overrides, panel-method
-    settings (Göthert's rule by default), induced drag ("trefftz" or "pressure"), low-speed friction
-    on/off, the altitude used for its Reynolds number where a condition has none [m], and ``only``: one
-    regime at every Mach number."""
+def select_regimes(mach: ArrayLike, options: RegimeOptions) -> NDArray[np.str_]:
+    """The regime of each Mach number — ``"potential"``, ``"blend"`` or ``"inclination"`` — the one place
+    where it is decided: panel method up to ``subsonic_mach_max``, inclination methods from
+    ``supersonic_mach_min``, the blend between; then the band overrides, then ``only``.
 
-    subsonic_mach_max: float = 0.8
-    supersonic_mach_min: float = 1.2
-    bands: tuple[RegimeBand, ...] = ()
-    potential: PotentialOptions = field(default_factory=lambda: PotentialOptions(compressibility="gothert"))
-    induced_drag: str = "trefftz"
-    low_speed_friction: bool = True
-    friction_altitude: float = 0.0
-    only: str | None = None
+    Raises :class:`ParameterError` (name ``regime``) where the chosen method cannot run: the panel method
+    above its Mach limit, inclination methods at Mach <= 1."""
+    m = np.atleast_1d(np.asarray(mach, float))
+    o = options
+    out = np.where(
+        m <= o.subsonic_mach_max,
+        "potential",
+        np.where(m >= o.supersonic_mach_min, "inclination", "blend"),
+    ).astype("<U11")
+    for band in o.bands:
+        out[(m >= band.mach_min) & (m <= band.mach_max)] = band.regime
+    if o.only is not None:
+        out[:] = o.only
+    limit = potential_mach_limit(o.potential)
+    bad = (out == "potential") & (m >= limit)
+    if bad.any():
+        raise ParameterError(
+            "regime",
+            f"the potential-flow method is subsonic: Mach {float(m[bad][0]):g} is above its limit "
+            f"{limit:.3f}",
+        )
+    bad = (out == "inclination") & (m <= 1.0)
+    if bad.any():
+        raise ParameterError(
+            "regime",
+            f"inclination methods need supersonic flow (Mach > 1), got Mach {float(m[bad][0]):g}; "
+            "use the auto or potential regime",
+        )
+    return out
 
-    def __post_init__(self) -> None:
-        m1, m2 = self.subsonic_mach_max, self.supersonic_mach_min
-        if not 0.0 < m1 < 1.0 < m2:
-            raise ValueError(
-                f"regime boundaries need 0 < subsonic_mach_max < 1 < supersonic_mach_min, got {m1}, {m2}"
-            )
-        limit = self.potential.mach_limit
-        if self.potential.compressibility == "gothert":
-            limit = min(limit, GOTHERT_MACH_LIMIT)
-        if m1 + _STEP >= limit:
-            raise ValueError(
-                f"subsonic_mach_max {m1} must lie below the potential method's Mach limit {limit:.3f} "
-                f"(less {_STEP})"
-            )
-        if self.induced_drag not in ("trefftz", "pressure"):
-            raise ValueError(f"induced_drag must be trefftz or pressure, got {self.induced_drag!r}")
 
-    def forced(self, regime: str) -> RegimeOptions:
-        """These options with one regime over every Mach number (the CLI's --regime)."""
-        if regime not in REGIMES:
-            raise ValueError(f"unknown regime {regime!r}; expected one of {', '.join(REGIMES)}")
-        return replace(self, only=None if regime == "auto" else regime)
+def regimes_needed(mach: ArrayLike, options: RegimeOptions) -> RegimeOptions | None:
+    """``options`` when some Mach number needs more than the inclination methods, else ``None`` (the
+    inclination methods alone, the faster path)."""
+    return None if np.all(select_regimes(mach, options) == "inclination") else options
 
 
 class MultiRegimeModel:
@@ -136,32 +128,11 @@ class MultiRegimeModel:
 
     @property
     def potential_mach_limit(self) -> float:
-        p = self.options.potential
-        return min(p.mach_limit, GOTHERT_MACH_LIMIT) if p.compressibility == "gothert" else p.mach_limit
+        return potential_mach_limit(self.options.potential)
 
     def regimes(self, mach: FloatArray) -> NDArray[np.str_]:
-        """ "potential", "blend" or "inclination" for each Mach number (band overrides applied)."""
-        m = np.asarray(mach, float)
-        o = self.options
-        out = np.where(
-            m <= o.subsonic_mach_max,
-            "potential",
-            np.where(m >= o.supersonic_mach_min, "inclination", "blend"),
-        ).astype("<U11")
-        for band in o.bands:
-            out[(m >= band.mach_min) & (m <= band.mach_max)] = band.regime
-        if o.only is not None:
-            out[:] = o.only
-        bad = (out == "potential") & (m >= self.potential_mach_limit)
-        if bad.any():
-            raise ValueError(
-                f"the potential-flow method is subsonic: Mach {float(m[bad][0])} is above its limit "
-                f"{self.potential_mach_limit:.3f}"
-            )
-        bad = (out == "inclination") & (m <= 1.0)
-        if bad.any():
-            raise ValueError(f"inclination methods need supersonic flow, got Mach {float(m[bad][0])}")
-        return out
+        """ "potential", "blend" or "inclination" for each Mach number (see :func:`select_regimes`)."""
+        return select_regimes(mach, self.options)
 
     # ------------------------------------------------------------------------ the two regimes
 
@@ -195,10 +166,10 @@ class MultiRegimeModel:
     def _tangent(self, side, c: FlightConditions, at: float) -> tuple[FloatArray, FloatArray]:
         """Value and Mach derivative of one regime at Mach ``at`` for the (α, β, h) of ``c``."""
         n = c.size
-        m = np.concatenate([np.full(n, at - _STEP), np.full(n, at), np.full(n, at + _STEP)])
+        m = np.concatenate([np.full(n, at - BLEND_STEP), np.full(n, at), np.full(n, at + BLEND_STEP)])
         rep = FlightConditions(m, np.tile(c.alpha, 3), np.tile(c.beta, 3), np.tile(c.altitude, 3))
         v = side(rep)
-        return v[n : 2 * n], (v[2 * n :] - v[:n]) / (2.0 * _STEP)
+        return v[n : 2 * n], (v[2 * n :] - v[:n]) / (2.0 * BLEND_STEP)
 
     def _blend(self, c: FlightConditions) -> FloatArray:
         m1, m2 = self.options.subsonic_mach_max, self.options.supersonic_mach_min
@@ -216,9 +187,6 @@ class MultiRegimeModel:
     def surface_cp(self, mach: float, alpha: float, sideslip: float = 0.0) -> FloatArray:
         """Per-panel C_p (P,) at one flight condition in its regime (panel method or inclination); the
         transonic blend mixes forces, not pressures, so it has none."""
-        from reentry.aero.inclination import pressure_coefficients
-        from reentry.aero.potential import compressible_cp
-
         which = str(self.regimes(np.array([mach]))[0])
         if which == "blend":
             raise ValueError(
@@ -259,3 +227,14 @@ class MultiRegimeModel:
                 )
                 out[idx] = fn(sub)
         return AeroCoefficients.from_body(conditions, out, self.reference)
+
+
+__all__ = [
+    "MultiRegimeModel",
+    "PotentialOptions",
+    "RegimeBand",
+    "RegimeOptions",
+    "potential_mach_limit",
+    "regimes_needed",
+    "select_regimes",
+]

@@ -14,20 +14,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reentry.geometry.mesh import Mesh, MeshError, Reference, merge
-from reentry.geometry.primitives import grid_panels
+from reentry.geometry.primitives import grid_panels, naca_symmetric_thickness
 
 FloatArray = NDArray[np.float64]
-
-
-def naca_symmetric_thickness(x_c: ArrayLike, thickness_ratio: float) -> FloatArray:
-    """Half-thickness / chord of a NACA 4-digit symmetric section (00tt), closed trailing edge
-    (last coefficient -0.1036 instead of -0.1015, Abbott & von Doenhoff §6.4)."""
-    x = np.asarray(x_c, dtype=float)
-    return (
-        5.0
-        * thickness_ratio
-        * (0.2969 * np.sqrt(x) - 0.1260 * x - 0.3516 * x**2 + 0.2843 * x**3 - 0.1036 * x**4)
-    )
 
 
 def _unit(v: ArrayLike) -> FloatArray:
@@ -45,7 +34,7 @@ def fin(
     root_chord: float,
     tip_chord: float,
     span: float,
-    sweep_deg: float,
+    sweep: float,
     thickness_ratio: float,
     *,
     root_extension: float = 0.0,
@@ -58,7 +47,7 @@ def fin(
 
     The root section's leading edge is at ``root_leading_edge``; chords run along ``chord_direction``,
     the span along ``span_direction`` (made orthogonal to the chord), the thickness along chord x span.
-    The leading edge is swept back by ``sweep_deg``. ``root_extension`` [m] prolongs the root inward
+    The leading edge is swept back by ``sweep`` [rad]. ``root_extension`` [m] prolongs the root inward
     (against the span direction, or along ``root_extension_direction``, e.g. into the body along its
     inward normal, which stays inside the body whatever the fin's deflection) so that the fin overlaps
     the body it is joined to.
@@ -81,7 +70,7 @@ def fin(
     lx = np.concatenate([xc[::-1], xc[1:-1]])
     lz = np.concatenate([yt[::-1], -yt[1:-1]])
     etas = np.linspace(0.0, 1.0, n_span + 1)
-    tan_sweep = math.tan(math.radians(sweep_deg))
+    tan_sweep = math.tan(sweep)
     sections = []
     if root_extension > 0.0:
         d = -s if root_extension_direction is None else _unit(root_extension_direction)
@@ -258,29 +247,6 @@ def union(
         if sym is not None:
             return sym
     return mesh
-
-
-def loft(sections: Sequence[FloatArray], tag: str = "body") -> Mesh:
-    """Closed mesh through closed section loops (each (n, 3), same n, consistently ordered), the first
-    and last sections capped by fans from their centres (sections must be star-shaped about them)."""
-    pts = np.concatenate([np.asarray(s, dtype=float) for s in sections])
-    n_loop = len(sections[0])
-    side = grid_panels(len(sections), n_loop, wrap_cols=True)
-    centres = [np.mean(sections[0], axis=0), np.mean(sections[-1], axis=0)]
-    i0, i1 = pts.shape[0], pts.shape[0] + 1
-    j = np.arange(n_loop)
-    jn = (j + 1) % n_loop
-    last = (len(sections) - 1) * n_loop
-    caps = np.concatenate(
-        [np.stack([np.full(n_loop, i0), jn, j], 1), np.stack([np.full(n_loop, i1), last + j, last + jn], 1)]
-    )
-    panels = np.concatenate([side, np.concatenate([caps, caps[:, 2:]], axis=1)])
-    mesh = Mesh.from_panels(np.concatenate([pts, centres]), panels, tag).welded(1e-10)
-    if not mesh.is_consistently_oriented:
-        p = mesh.panels.copy()
-        p[side.shape[0] :] = p[side.shape[0] :, ::-1]
-        mesh = Mesh(mesh.vertices, p, mesh.tag_ids, mesh.tag_names)
-    return mesh if mesh.volume > 0.0 else mesh.flipped()
 
 
 def box(

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from reentry.geometry.mesh import Mesh, MeshError, Reference, merge
 
@@ -156,15 +156,18 @@ def cone(length: float = 1.0, base_radius: float = 0.5, n_theta: int = 32) -> Me
 
 
 def sphere_cone(
-    nose_radius: float = 0.5, half_angle_deg: float = 15.0, base_radius: float = 1.0, n_theta: int = 32
+    nose_radius: float = 0.5,
+    half_angle: float = math.radians(15.0),
+    base_radius: float = 1.0,
+    n_theta: int = 32,
 ) -> Mesh:
     """Spherically blunted cone: a spherical cap of ``nose_radius`` tangent to a cone of half-angle
-    ``half_angle_deg``, up to ``base_radius``, closed by a flat base. Tags ``nose``, ``cone``, ``base``;
+    ``half_angle`` [rad], up to ``base_radius``, closed by a flat base. Tags ``nose``, ``cone``, ``base``;
     S_ref = pi R_b^2, l_ref = 2 R_b, moment point at the nose."""
     _positive(nose_radius=nose_radius, base_radius=base_radius)
-    if not 0.0 < half_angle_deg < 90.0:
-        raise MeshError(f"half_angle_deg must be between 0 and 90, got {half_angle_deg}")
-    th = math.radians(half_angle_deg)
+    if not 0.0 < half_angle < 0.5 * math.pi:
+        raise MeshError(f"half_angle must be between 0 and 90 deg, got {math.degrees(half_angle):g} deg")
+    th = half_angle
     r_t = nose_radius * math.cos(th)  # tangency radius
     if base_radius <= r_t:
         raise MeshError(f"base_radius {base_radius} must exceed the nose tangency radius {r_t:.6g}")
@@ -237,7 +240,7 @@ def capsule_shape(
     max_radius_m: float,
     shoulder_radius_m: float,
     rear_length_m: float,
-    rear_angle_deg: float,
+    rear_angle: float,
 ) -> CapsuleShape:
     """Check the capsule parameters and derive its meridian's key points; errors name the parameter."""
     _positive(
@@ -246,8 +249,8 @@ def capsule_shape(
         shoulder_radius_m=shoulder_radius_m,
         rear_length_m=rear_length_m,
     )
-    if not 0.0 < rear_angle_deg < 90.0:
-        raise MeshError(f"rear_angle_deg must be between 0 and 90, got {rear_angle_deg}")
+    if not 0.0 < rear_angle < 0.5 * math.pi:
+        raise MeshError(f"rear_angle must be between 0 and 90 deg, got {math.degrees(rear_angle):g} deg")
     if shoulder_radius_m >= max_radius_m:
         raise MeshError(
             f"shoulder_radius_m {shoulder_radius_m} must be smaller than max_radius_m {max_radius_m}"
@@ -259,13 +262,13 @@ def capsule_shape(
     phi = math.asin((max_radius_m - shoulder_radius_m) / (nose_radius_m - shoulder_radius_m))
     xc = nose_radius_m - (nose_radius_m - shoulder_radius_m) * math.cos(phi)
     rc = max_radius_m - shoulder_radius_m
-    th = math.radians(rear_angle_deg)
+    th = rear_angle
     psi = math.pi / 2 + th
     x0, r0 = xc - shoulder_radius_m * math.cos(psi), rc + shoulder_radius_m * math.sin(psi)
     r1 = r0 - rear_length_m * math.tan(th)
     if r1 <= 0.0:
         raise MeshError(
-            f"rear_length_m {rear_length_m} at rear_angle_deg {rear_angle_deg} "
+            f"rear_length_m {rear_length_m} at rear angle {math.degrees(rear_angle):g} deg "
             "closes the afterbody before its end"
         )
     return CapsuleShape(phi, (xc, rc), (x0, r0), (x0 + rear_length_m, r1))
@@ -276,16 +279,16 @@ def capsule(
     max_radius_m: float = 1.956,
     shoulder_radius_m: float = 0.196,
     rear_length_m: float = 2.662,
-    rear_angle_deg: float = 33.0,
+    rear_angle: float = math.radians(33.0),
     n_theta: int = 48,
 ) -> Mesh:
     """Apollo-like capsule: spherical heat shield of radius R_n, toroidal shoulder of radius r_s reaching
-    the maximum radius R_m, conical afterbody of axial length L converging at ``rear_angle_deg`` from the
+    the maximum radius R_m, conical afterbody of axial length L converging at ``rear_angle`` [rad] from the
     axis, flat rear cap. Defaults approximate Apollo (R_n 4.694 m, R_m 1.956 m, r_s 0.196 m, 33 deg).
     Tags ``heatshield``, ``shoulder``, ``afterbody``, ``base``; S_ref = pi R_m^2, l_ref = 2 R_m, moment
     point at the heat-shield apex."""
-    s = capsule_shape(nose_radius_m, max_radius_m, shoulder_radius_m, rear_length_m, rear_angle_deg)
-    th = math.radians(rear_angle_deg)
+    s = capsule_shape(nose_radius_m, max_radius_m, shoulder_radius_m, rear_length_m, rear_angle)
+    th = rear_angle
     h = 2.0 * np.pi * max_radius_m / n_theta
     xc, rc = s.torus_center
     (x0, r0), (x1, r1) = s.rear_start, s.rear_end
@@ -375,17 +378,20 @@ def flat_plate(
 
 
 def wedge(
-    length: float = 1.0, span: float = 1.0, half_angle_deg: float = 10.0, panel_size: float | None = None
+    length: float = 1.0,
+    span: float = 1.0,
+    half_angle: float = math.radians(10.0),
+    panel_size: float | None = None,
 ) -> Mesh:
     """Closed symmetric wedge: sharp leading edge along y at x = 0, surfaces z = +-x tan(theta), flat base
     at x = L, flat sides at y = +-b/2. Tags ``upper``, ``lower``, ``base``, ``sides``; S_ref = L b,
     l_ref = L, moment point at the leading edge."""
     _positive(length=length, span=span)
-    if not 0.0 < half_angle_deg < 60.0:
-        raise MeshError(f"half_angle_deg must be between 0 and 60, got {half_angle_deg}")
+    if not 0.0 < half_angle < math.radians(60.0):
+        raise MeshError(f"half_angle must be between 0 and 60 deg, got {math.degrees(half_angle):g} deg")
     h = panel_size or min(length, span) / 10.0
     _positive(panel_size=h)
-    t = math.tan(math.radians(half_angle_deg))
+    t = math.tan(half_angle)
     zt = length * t
     nx, ny, nz = _divisions(math.hypot(length, zt), h), _divisions(span, h), _divisions(zt, h)
     o = np.array([0.0, -span / 2, 0.0])
@@ -405,6 +411,40 @@ def wedge(
         else:
             faces.append(_patch(apex, top, bot, apex, nx, 2 * nz, "sides"))
     return _box_like(faces, Reference(length * span, length))
+
+
+def naca_symmetric_thickness(x_c: ArrayLike, thickness_ratio: float) -> FloatArray:
+    """Half-thickness / chord of a NACA 4-digit symmetric section (00tt), closed trailing edge
+    (last coefficient -0.1036 instead of -0.1015, Abbott & von Doenhoff §6.4)."""
+    x = np.asarray(x_c, dtype=float)
+    return (
+        5.0
+        * thickness_ratio
+        * (0.2969 * np.sqrt(x) - 0.1260 * x - 0.3516 * x**2 + 0.2843 * x**3 - 0.1036 * x**4)
+    )
+
+
+def loft(sections: Sequence[FloatArray], tag: str = "body") -> Mesh:
+    """Closed mesh through closed section loops (each (n, 3), same n, consistently ordered), the first
+    and last sections capped by fans from their centres (sections must be star-shaped about them)."""
+    pts = np.concatenate([np.asarray(s, dtype=float) for s in sections])
+    n_loop = len(sections[0])
+    side = grid_panels(len(sections), n_loop, wrap_cols=True)
+    centres = [np.mean(sections[0], axis=0), np.mean(sections[-1], axis=0)]
+    i0, i1 = pts.shape[0], pts.shape[0] + 1
+    j = np.arange(n_loop)
+    jn = (j + 1) % n_loop
+    last = (len(sections) - 1) * n_loop
+    caps = np.concatenate(
+        [np.stack([np.full(n_loop, i0), jn, j], 1), np.stack([np.full(n_loop, i1), last + j, last + jn], 1)]
+    )
+    panels = np.concatenate([side, np.concatenate([caps, caps[:, 2:]], axis=1)])
+    mesh = Mesh.from_panels(np.concatenate([pts, centres]), panels, tag).welded(1e-10)
+    if not mesh.is_consistently_oriented:
+        p = mesh.panels.copy()
+        p[side.shape[0] :] = p[side.shape[0] :, ::-1]
+        mesh = Mesh(mesh.vertices, p, mesh.tag_ids, mesh.tag_names)
+    return mesh if mesh.volume > 0.0 else mesh.flipped()
 
 
 WING_PLANFORMS = ("rectangular", "elliptic", "delta")
@@ -433,8 +473,6 @@ def wing(
         raise MeshError(f"wing thickness_ratio must be between 0 and 0.5, got {thickness_ratio}")
     if n_chord < 4 or n_span < 4:
         raise MeshError(f"wing needs n_chord >= 4 and n_span >= 4, got {n_chord}, {n_span}")
-    from reentry.geometry.components import naca_symmetric_thickness
-
     half = 0.5 * span
     cut = 0.0 if planform == "rectangular" else (0.02 if planform == "delta" else math.sqrt(1.0 - 0.02**2))
     eta_max = 1.0 - cut if planform == "delta" else (1.0 if planform == "rectangular" else cut)
@@ -461,8 +499,6 @@ def wing(
         np.stack([x0 + c * lx, np.full_like(lx, yy), c * lz], axis=1)
         for x0, c, yy in zip(x_le, chord, y, strict=True)
     ]
-    from reentry.geometry.components import loft
-
     mesh = loft(sections, tag="wing")
     tags = mesh.is_triangle.astype(int)  # the side grid is quads; the tip caps are fans of triangles
     area = float(np.trapezoid(chord, y))

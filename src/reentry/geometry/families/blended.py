@@ -165,3 +165,21 @@ def tagged(mesh: Mesh, tags: NDArray[np.object_], order: tuple[str, ...]) -> Mes
     names = tuple(n for n in order if n in present)
     ids = np.array([names.index(t) for t in tags], dtype=np.intp)
     return Mesh(mesh.vertices, mesh.panels, ids, names, mesh.reference)
+
+
+def edge_radius(body: BlendedBody, span_fraction: float = 0.5) -> float:
+    """Radius of curvature of the section edge (η = ±1) [m] at the station where the planform half-width
+    reaches ``span_fraction`` of its largest value, upper and lower surfaces averaged.
+
+    Near the edge E(η) = (1 − |η|^p)^q ≈ (p (1 − |η|))^q; for a round edge (q = 1/2) the surface is the
+    parabola z² = p h² (w − |y|) / w (h: the local thickness at the edge), of vertex radius p h² / (2 w).
+    For q ≠ 1/2 the edge is not round and this is the radius of the round edge of the same section."""
+    x = np.linspace(0.0, body.length, 801)
+    w = body.planform(x)
+    xs = np.array([x[np.argmax(w >= span_fraction * w.max())]])
+    ws = float(body.planform(xs)[0])
+    ratio = body.wing_thickness_ratio
+    r = float(np.clip(ratio(xs), 0.0, 1.0)[0]) if callable(ratio) else float(ratio)
+    h_u = float(body.upper(xs)[0]) * r
+    h_l = float(body.lower(xs)[0]) * (r if body.thin_lower else 1.0)
+    return (body.upper_squareness * h_u**2 + body.lower_squareness * h_l**2) / (4.0 * ws)

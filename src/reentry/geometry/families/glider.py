@@ -22,78 +22,61 @@ nose radius 0.469 m, bent angle 40°, S_ref 44.6 m², l_ref 6.22 m.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
-from pydantic import Field, model_validator
 
-from reentry.geometry.families.base import Family, FamilyParameters
+from reentry.errors import MeshError, ParameterError
+from reentry.geometry.families.base import Family, FamilyParameters, parameter
 from reentry.geometry.families.blended import (
     BlendedBody,
     Winglet,
     blended_mesh,
     bspline_profile,
+    edge_radius,
     mean_aerodynamic_chord,
     nose_blend,
     tagged,
 )
-from reentry.geometry.mesh import Mesh, MeshError, Reference
+from reentry.geometry.mesh import Mesh, Reference
 
 
+@dataclass(frozen=True)
 class GliderParameters(FamilyParameters):
     """24 continuous parameters with bounds, plus the panel size."""
 
-    length_m: float = Field(9.252, ge=7.0, le=12.0, description="total length l [m]")
-    span_m: float = Field(8.6, ge=5.0, le=11.0, description="wing span w_s, tip to tip [m]")
-    height_m: float = Field(1.5, ge=1.0, le=2.5, description="body height on the centre line [m]")
-    nose_radius_m: float = Field(0.469, ge=0.2, le=0.5, description="nose radius R_N [m], <= height/2")
-    nose_blend: float = Field(
-        1.6, ge=1.05, le=3.0, description="nose blend: far-field width at the tip / R_N"
-    )
-    fore_overhang_ratio: float = Field(
-        0.38, ge=0.2, le=0.5, description="strake end (fore-overhang) / length"
-    )
-    strake_sweep_deg: float = Field(82.0, ge=72.0, le=86.0, description="strake leading-edge sweep Λ1 [deg]")
-    wing_sweep_deg: float = Field(50.0, ge=35.0, le=62.0, description="wing leading-edge sweep Λ2 [deg]")
-    min_tip_chord_ratio: float = Field(
-        0.04, ge=0.02, le=0.2, description="smallest allowed tip chord / length"
-    )
-    lower_fraction: float = Field(0.28, ge=0.1, le=0.6, description="part of the height below the waterline")
-    max_height_station: float = Field(
-        0.58, ge=0.3, le=0.8, description="station of the maximum height / length"
-    )
-    tail_height_ratio: float = Field(
-        0.75, ge=0.2, le=1.0, description="height at 90 % length / maximum height"
-    )
-    flat_bottom_start: float = Field(
-        0.25, ge=0.1, le=0.5, description="start of the full-depth bottom / length"
-    )
-    body_width_fraction: float = Field(
-        0.36, ge=0.12, le=0.8, description="thick-body fraction of the half-width"
-    )
-    wing_thickness_ratio: float = Field(
-        0.18, ge=0.04, le=0.9, description="outboard thickness / body thickness"
-    )
-    upper_squareness: float = Field(2.0, ge=1.2, le=6.0, description="exponent p of the upper section")
-    lower_squareness: float = Field(
-        5.0, ge=1.2, le=12.0, description="exponent p of the lower section (flat)"
-    )
-    edge_bluntness: float = Field(0.5, ge=0.3, le=0.9, description="exponent q of the edge (0.5: round)")
-    camber_ratio: float = Field(0.0, ge=-0.04, le=0.04, description="longitudinal camber / length")
-    winglet_span_ratio: float = Field(0.2, ge=0.0, le=0.35, description="winglet part of the half-span")
-    winglet_bent_deg: float = Field(40.0, ge=0.0, le=70.0, description="winglet bent angle θ_w [deg]")
-    winglet_blend_ratio: float = Field(0.3, ge=0.05, le=1.0, description="bend transition / winglet span")
-    moment_station: float = Field(0.55, ge=0.2, le=0.8, description="moment reference x / length (000: 55 %)")
-    nose_tag_radii: float = Field(2.0, ge=0.5, le=6.0, description="nose panel group: x < this many R_N")
-    panel_size_m: float = Field(0.12, ge=0.02, le=1.0, description="target panel edge length [m]")
+    length_m: float = parameter(9.252, ge=7.0, le=12.0, doc="total length l [m]")
+    span_m: float = parameter(8.6, ge=5.0, le=11.0, doc="wing span w_s, tip to tip [m]")
+    height_m: float = parameter(1.5, ge=1.0, le=2.5, doc="body height on the centre line [m]")
+    nose_radius_m: float = parameter(0.469, ge=0.2, le=0.5, doc="nose radius R_N [m], <= height/2")
+    nose_blend: float = parameter(1.6, ge=1.05, le=3.0, doc="nose blend: far-field width at the tip / R_N")
+    fore_overhang_ratio: float = parameter(0.38, ge=0.2, le=0.5, doc="strake end (fore-overhang) / length")
+    strake_sweep_deg: float = parameter(82.0, ge=72.0, le=86.0, doc="strake leading-edge sweep Λ1 [deg]")
+    wing_sweep_deg: float = parameter(50.0, ge=35.0, le=62.0, doc="wing leading-edge sweep Λ2 [deg]")
+    min_tip_chord_ratio: float = parameter(0.04, ge=0.02, le=0.2, doc="smallest allowed tip chord / length")
+    lower_fraction: float = parameter(0.28, ge=0.1, le=0.6, doc="part of the height below the waterline")
+    max_height_station: float = parameter(0.58, ge=0.3, le=0.8, doc="station of the maximum height / length")
+    tail_height_ratio: float = parameter(0.75, ge=0.2, le=1.0, doc="height at 90 % length / maximum height")
+    flat_bottom_start: float = parameter(0.25, ge=0.1, le=0.5, doc="start of the full-depth bottom / length")
+    body_width_fraction: float = parameter(0.36, ge=0.12, le=0.8, doc="thick-body fraction of the half-width")
+    wing_thickness_ratio: float = parameter(0.18, ge=0.04, le=0.9, doc="outboard thickness / body thickness")
+    upper_squareness: float = parameter(2.0, ge=1.2, le=6.0, doc="exponent p of the upper section")
+    lower_squareness: float = parameter(5.0, ge=1.2, le=12.0, doc="exponent p of the lower section (flat)")
+    edge_bluntness: float = parameter(0.5, ge=0.3, le=0.9, doc="exponent q of the edge (0.5: round)")
+    camber_ratio: float = parameter(0.0, ge=-0.04, le=0.04, doc="longitudinal camber / length")
+    winglet_span_ratio: float = parameter(0.2, ge=0.0, le=0.35, doc="winglet part of the half-span")
+    winglet_bent_deg: float = parameter(40.0, ge=0.0, le=70.0, doc="winglet bent angle θ_w [deg]")
+    winglet_blend_ratio: float = parameter(0.3, ge=0.05, le=1.0, doc="bend transition / winglet span")
+    moment_station: float = parameter(0.55, ge=0.2, le=0.8, doc="moment reference x / length (000: 55 %)")
+    nose_tag_radii: float = parameter(2.0, ge=0.5, le=6.0, doc="nose panel group: x < this many R_N")
+    panel_size_m: float = parameter(0.12, ge=0.02, le=1.0, doc="target panel edge length [m]")
 
-    @model_validator(mode="after")
-    def _combinations(self) -> GliderParameters:
+    def check(self) -> None:
         if self.nose_radius_m > 0.5 * self.height_m:
-            raise ValueError(
-                f"nose_radius_m {self.nose_radius_m} must not exceed half of height_m {self.height_m}"
+            raise ParameterError(
+                "nose_radius_m", f"{self.nose_radius_m} must not exceed half of height_m {self.height_m}"
             )
         _planform_polygon(self)  # raises naming the parameter when the planform cannot close
-        return self
 
 
 def _planform_polygon(p: GliderParameters) -> np.ndarray:
@@ -103,17 +86,19 @@ def _planform_polygon(p: GliderParameters) -> np.ndarray:
     xk = p.fore_overhang_ratio * length
     wk = w0 + xk / math.tan(math.radians(p.strake_sweep_deg))
     if wk >= 0.9 * s:
-        raise ValueError(
-            f"span_m {p.span_m} is too small: the strake already reaches {2 * wk:.3g} m at the fore-overhang "
-            "station (reduce fore_overhang_ratio or raise strake_sweep_deg)"
+        raise ParameterError(
+            "span_m",
+            f"{p.span_m} is too small: the strake already reaches {2 * wk:.3g} m at the fore-overhang "
+            "station (reduce fore_overhang_ratio or raise strake_sweep_deg)",
         )
     x_tip = xk + (s - wk) * math.tan(math.radians(p.wing_sweep_deg))
     if x_tip > length * (1.0 - p.min_tip_chord_ratio):
-        raise ValueError(
-            f"wing_sweep_deg {p.wing_sweep_deg} is too large for span_m {p.span_m} and "
+        raise ParameterError(
+            "wing_sweep_deg",
+            f"{p.wing_sweep_deg} is too large for span_m {p.span_m} and "
             f"length_m {p.length_m}: "
             f"the leading edge reaches the tip at x = {x_tip:.3g} m, beyond the trailing edge minus the "
-            "minimum tip chord"
+            "minimum tip chord",
         )
     # the kink point twice (a rounded double-delta corner) and the tip point three times (the clamped cubic
     # B-spline passes through it, so the tip chord is straight)
@@ -186,4 +171,11 @@ def build_glider(p: GliderParameters) -> Mesh:
     return out.with_reference(ref)
 
 
-GLIDER = Family("glider", GliderParameters, build_glider, "re-entry glider, blended wing-body (seed 000)")
+def glider_radii(p: GliderParameters) -> tuple[float, float]:
+    """Nose radius R_N (the parameter) and the wing's edge radius at mid semi-span [m]."""
+    return p.nose_radius_m, edge_radius(glider_body(p))
+
+
+GLIDER = Family(
+    "glider", GliderParameters, build_glider, "re-entry glider, blended wing-body (seed 000)", glider_radii
+)

@@ -17,67 +17,71 @@ Reference: S_ref = exposed wing planform area of both panels, l_ref = c_w, momen
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
-from pydantic import Field, model_validator
 
-from reentry.geometry.components import box, loft, naca_symmetric_thickness, union
-from reentry.geometry.families.base import Family, FamilyParameters
+from reentry.errors import ParameterError
+from reentry.geometry.components import box, union
+from reentry.geometry.families.base import Family, FamilyParameters, naca_leading_edge_radius, parameter
 from reentry.geometry.families.blended import BlendedBody, blended_mesh, bspline_profile, nose_blend, tagged
 from reentry.geometry.mesh import Mesh, Reference, rotation_matrix
+from reentry.geometry.primitives import loft, naca_symmetric_thickness
 
 
+@dataclass(frozen=True)
 class HypersonicXVParameters(FamilyParameters):
-    fuselage_length_m: float = Field(11.97, ge=8.0, le=16.0, description="fuselage length l_f [m]")
-    fuselage_width_m: float = Field(1.80, ge=1.2, le=2.6, description="fuselage width w_f [m]")
-    fuselage_height_m: float = Field(0.36, ge=0.25, le=0.6, description="fuselage height h_f [m]")
-    ramp_angle_deg: float = Field(3.0, ge=1.0, le=8.0, description="undersurface ramp angle θ_f [deg]")
-    ramp_depth_ratio: float = Field(0.5, ge=0.1, le=0.8, description="share of h_f below the nose line")
-    wing_root_chord_m: float = Field(2.99, ge=1.5, le=4.0, description="wing root chord c_w [m]")
-    wing_sweep_deg: float = Field(53.3, ge=40.0, le=65.0, description="wing leading-edge sweep Λ [deg]")
-    wing_semispan_ratio: float = Field(0.55, ge=0.3, le=1.0, description="exposed semispan / c_w")
-    wing_taper: float = Field(0.25, ge=0.15, le=0.6, description="wing tip chord / root chord")
-    wing_station: float = Field(0.6, ge=0.45, le=0.7, description="wing root leading edge x / l_f")
-    elevon_deg: float = Field(
-        0.0, ge=-30.0, le=30.0, description="elevon deflection δ_e, trailing edge down [deg]"
+    fuselage_length_m: float = parameter(11.97, ge=8.0, le=16.0, doc="fuselage length l_f [m]")
+    fuselage_width_m: float = parameter(1.80, ge=1.2, le=2.6, doc="fuselage width w_f [m]")
+    fuselage_height_m: float = parameter(0.36, ge=0.25, le=0.6, doc="fuselage height h_f [m]")
+    ramp_angle_deg: float = parameter(3.0, ge=1.0, le=8.0, doc="undersurface ramp angle θ_f [deg]")
+    ramp_depth_ratio: float = parameter(0.5, ge=0.1, le=0.8, doc="share of h_f below the nose line")
+    wing_root_chord_m: float = parameter(2.99, ge=1.5, le=4.0, doc="wing root chord c_w [m]")
+    wing_sweep_deg: float = parameter(53.3, ge=40.0, le=65.0, doc="wing leading-edge sweep Λ [deg]")
+    wing_semispan_ratio: float = parameter(0.55, ge=0.3, le=1.0, doc="exposed semispan / c_w")
+    wing_taper: float = parameter(0.25, ge=0.15, le=0.6, doc="wing tip chord / root chord")
+    wing_station: float = parameter(0.6, ge=0.45, le=0.7, doc="wing root leading edge x / l_f")
+    elevon_deg: float = parameter(
+        0.0, ge=-30.0, le=30.0, doc="elevon deflection δ_e, trailing edge down [deg]"
     )
-    engine_count: int = Field(2, ge=0, le=6, description="number of engine boxes")
-    engine_intake_area_m2: float = Field(
-        0.393, gt=0.0, le=5.0, description="intake area per engine A_PCTJ [m²]"
-    )
-    engine_length_m: float = Field(2.5, ge=1.0, le=4.0, description="engine box length [m]")
-    engine_aspect: float = Field(1.0, ge=0.3, le=4.0, description="engine box width / height")
-    engine_station: float = Field(0.3, ge=0.2, le=0.5, description="engine box front x / l_f")
-    tail_area_ratio: float = Field(
-        0.13, ge=0.02, le=0.4, description="total tail area / wing area (001: 13 %)"
-    )
-    tail_aspect_ratio: float = Field(1.3, ge=0.5, le=3.0, description="tail height² / area")
-    tail_sweep_deg: float = Field(45.0, ge=0.0, le=70.0, description="tail leading-edge sweep [deg]")
-    thickness_ratio: float = Field(0.05, ge=0.02, le=0.12, description="wing and tail section (NACA 0005)")
-    panel_size_m: float = Field(0.1, ge=0.02, le=1.0, description="fuselage panel edge [m]")
-    wing_resolution: int = Field(12, ge=4, le=48, description="panels along a wing chord (per surface)")
+    engine_count: int = parameter(2, ge=0, le=6, doc="number of engine boxes")
+    engine_intake_area_m2: float = parameter(0.393, gt=0.0, le=5.0, doc="intake area per engine A_PCTJ [m²]")
+    engine_length_m: float = parameter(2.5, ge=1.0, le=4.0, doc="engine box length [m]")
+    engine_aspect: float = parameter(1.0, ge=0.3, le=4.0, doc="engine box width / height")
+    engine_station: float = parameter(0.3, ge=0.2, le=0.5, doc="engine box front x / l_f")
+    tail_area_ratio: float = parameter(0.13, ge=0.02, le=0.4, doc="total tail area / wing area (001: 13 %)")
+    tail_aspect_ratio: float = parameter(1.3, ge=0.5, le=3.0, doc="tail height² / area")
+    tail_sweep_deg: float = parameter(45.0, ge=0.0, le=70.0, doc="tail leading-edge sweep [deg]")
+    thickness_ratio: float = parameter(0.05, ge=0.02, le=0.12, doc="wing and tail section (NACA 0005)")
+    panel_size_m: float = parameter(0.1, ge=0.02, le=1.0, doc="fuselage panel edge [m]")
+    wing_resolution: int = parameter(12, ge=4, le=48, doc="panels along a wing chord (per surface)")
 
-    @model_validator(mode="after")
-    def _fits(self) -> HypersonicXVParameters:
+    def check(self) -> None:
         lf = self.fuselage_length_m
         if self.wing_station * lf + self.wing_root_chord_m > 0.99 * lf:
-            raise ValueError(
-                f"wing_root_chord_m {self.wing_root_chord_m} at wing_station {self.wing_station} runs "
-                "past the "
-                f"base of the fuselage (fuselage_length_m {lf})"
+            raise ParameterError(
+                "wing_root_chord_m",
+                f"{self.wing_root_chord_m} at wing_station {self.wing_station} runs past the base of the "
+                f"fuselage (fuselage_length_m {lf})",
             )
         if self.engine_station * lf + self.engine_length_m > lf:
-            raise ValueError(f"engine_length_m {self.engine_length_m} at engine_station runs past the base")
-        return self
+            raise ParameterError(
+                "engine_length_m", f"{self.engine_length_m} at engine_station runs past the base"
+            )
+
+
+def _ramp(p: HypersonicXVParameters) -> tuple[float, float, float]:
+    """(ramp depth, fuselage height above the nose line, nose radius) [m]."""
+    depth = p.ramp_depth_ratio * p.fuselage_height_m
+    x_ramp = min(depth / math.tan(math.radians(p.ramp_angle_deg)), 0.6 * p.fuselage_length_m)
+    depth = x_ramp * math.tan(math.radians(p.ramp_angle_deg))
+    top = p.fuselage_height_m - depth
+    return depth, top, 0.2 * min(top, depth, p.fuselage_width_m / 2)
 
 
 def _fuselage(p: HypersonicXVParameters) -> BlendedBody:
-    lf, wf, hf = p.fuselage_length_m, p.fuselage_width_m, p.fuselage_height_m
-    depth = p.ramp_depth_ratio * hf
-    x_ramp = min(depth / math.tan(math.radians(p.ramp_angle_deg)), 0.6 * lf)
-    depth = x_ramp * math.tan(math.radians(p.ramp_angle_deg))
-    top = hf - depth
-    nose_r = 0.2 * min(top, depth, wf / 2)
+    lf, wf = p.fuselage_length_m, p.fuselage_width_m
+    depth, top, nose_r = _ramp(p)
     w_ctrl = np.array([[0.0, 0.3 * wf / 2], [0.25 * lf, wf / 2], [0.25 * lf, wf / 2], [lf, wf / 2]])
     u_ctrl = np.array([[0.0, 0.3 * top], [0.35 * lf, top], [0.75 * lf, top], [lf, 0.7 * top]])
     w_s, u_s = bspline_profile(w_ctrl), bspline_profile(u_ctrl)
@@ -245,9 +249,16 @@ def build_hypersonic_xv(p: HypersonicXVParameters) -> Mesh:
     return union(parts, ref, symmetric=True)
 
 
+def hypersonic_xv_radii(p: HypersonicXVParameters) -> tuple[float, float]:
+    """The fuselage nose's blend radius and the wings' leading-edge radius at their mean chord [m]."""
+    chord = 0.5 * p.wing_root_chord_m * (1.0 + p.wing_taper)
+    return _ramp(p)[2], naca_leading_edge_radius(p.thickness_ratio, chord)
+
+
 HYPERSONIC_XV = Family(
     "hypersonic_xv",
     HypersonicXVParameters,
     build_hypersonic_xv,
     "X-43A-like hypersonic experimental vehicle (seed 001)",
+    hypersonic_xv_radii,
 )

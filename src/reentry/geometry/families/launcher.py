@@ -13,56 +13,55 @@ diameter), moment point at the nose.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
-from pydantic import Field, model_validator
 
+from reentry.errors import ParameterError
 from reentry.geometry.components import fin, union
-from reentry.geometry.families.base import Family, FamilyParameters
+from reentry.geometry.families.base import Family, FamilyParameters, naca_leading_edge_radius, parameter
 from reentry.geometry.mesh import Mesh, Reference
 from reentry.geometry.primitives import ProfileSegment, _line, ogive_radius, revolve
 
 
+@dataclass(frozen=True)
 class LauncherParameters(FamilyParameters):
-    first_stage_length_m: float = Field(6.0, ge=4.0, le=10.0, description="first-stage motor length [m]")
-    first_stage_diameter_m: float = Field(2.5, ge=1.5, le=3.5, description="first-stage diameter D1 [m]")
-    upper_stage_length_m: float = Field(5.4, ge=3.0, le=8.0, description="upper-stage length [m]")
-    upper_stage_diameter_m: float = Field(1.3, ge=0.8, le=2.0, description="upper-stage diameter [m], <= D1")
-    nose_length_m: float = Field(2.6, ge=1.5, le=4.0, description="ogive nose length [m]")
-    interstage_length_m: float = Field(1.2, ge=0.5, le=2.0, description="conical interstage length [m]")
-    fin_root_chord_m: float = Field(1.254, ge=0.2, le=3.0, description="fin root chord C_r [m] (004: 0.2..3)")
-    fin_span_m: float = Field(0.537, ge=0.1, le=1.2, description="fin wetted semi-span Span_wet [m]")
-    fin_sweep_deg: float = Field(13.6, ge=0.0, le=45.0, description="fin leading-edge sweep Λ [deg]")
-    fin_thickness_ratio: float = Field(
-        0.06, ge=0.02, le=0.15, description="fin section thickness (NACA 00tt)"
-    )
-    fin_roll_deg: float = Field(
-        0.0, ge=0.0, le=90.0, description="roll of the first fin from +y [deg] (45: X)"
-    )
-    fin_count: int = Field(4, ge=0, le=8, description="number of fins, equally spaced")
-    n_theta: int = Field(64, ge=16, le=512, description="panels around the body")
-    fin_resolution: int = Field(10, ge=4, le=64, description="panels along a fin chord (per surface)")
+    first_stage_length_m: float = parameter(6.0, ge=4.0, le=10.0, doc="first-stage motor length [m]")
+    first_stage_diameter_m: float = parameter(2.5, ge=1.5, le=3.5, doc="first-stage diameter D1 [m]")
+    upper_stage_length_m: float = parameter(5.4, ge=3.0, le=8.0, doc="upper-stage length [m]")
+    upper_stage_diameter_m: float = parameter(1.3, ge=0.8, le=2.0, doc="upper-stage diameter [m], <= D1")
+    nose_length_m: float = parameter(2.6, ge=1.5, le=4.0, doc="ogive nose length [m]")
+    interstage_length_m: float = parameter(1.2, ge=0.5, le=2.0, doc="conical interstage length [m]")
+    fin_root_chord_m: float = parameter(1.254, ge=0.2, le=3.0, doc="fin root chord C_r [m] (004: 0.2..3)")
+    fin_span_m: float = parameter(0.537, ge=0.1, le=1.2, doc="fin wetted semi-span Span_wet [m]")
+    fin_sweep_deg: float = parameter(13.6, ge=0.0, le=45.0, doc="fin leading-edge sweep Λ [deg]")
+    fin_thickness_ratio: float = parameter(0.06, ge=0.02, le=0.15, doc="fin section thickness (NACA 00tt)")
+    fin_roll_deg: float = parameter(0.0, ge=0.0, le=90.0, doc="roll of the first fin from +y [deg] (45: X)")
+    fin_count: int = parameter(4, ge=0, le=8, doc="number of fins, equally spaced")
+    n_theta: int = parameter(64, ge=16, le=512, doc="panels around the body")
+    fin_resolution: int = parameter(10, ge=4, le=64, doc="panels along a fin chord (per surface)")
 
-    @model_validator(mode="after")
-    def _fits(self) -> LauncherParameters:
+    def check(self) -> None:
         if self.upper_stage_diameter_m > self.first_stage_diameter_m:
-            raise ValueError(
-                f"upper_stage_diameter_m {self.upper_stage_diameter_m} exceeds first_stage_diameter_m "
-                f"{self.first_stage_diameter_m}"
+            raise ParameterError(
+                "upper_stage_diameter_m",
+                f"{self.upper_stage_diameter_m} exceeds first_stage_diameter_m {self.first_stage_diameter_m}",
             )
         if self.nose_length_m < self.upper_stage_diameter_m / 2.0:
-            raise ValueError(
-                f"nose_length_m {self.nose_length_m} must be at least the upper-stage radius (ogive)"
+            raise ParameterError(
+                "nose_length_m", f"{self.nose_length_m} must be at least the upper-stage radius (ogive)"
             )
         if self.fin_root_chord_m > self.first_stage_length_m:
-            raise ValueError(f"fin_root_chord_m {self.fin_root_chord_m} is longer than first_stage_length_m")
+            raise ParameterError(
+                "fin_root_chord_m", f"{self.fin_root_chord_m} is longer than first_stage_length_m"
+            )
         run = self.fin_span_m * math.tan(math.radians(self.fin_sweep_deg))
         if self.fin_root_chord_m - run < 0.1 * self.fin_root_chord_m:
-            raise ValueError(
+            raise ParameterError(
+                "fin_span_m",
                 f"fin_span_m x tan(fin_sweep_deg) = {run:.3g} m leaves a tip chord under 10 % of "
-                f"fin_root_chord_m {self.fin_root_chord_m} (004 Table 4)"
+                f"fin_root_chord_m {self.fin_root_chord_m} (004 Table 4)",
             )
-        return self
 
 
 def build_launcher(p: LauncherParameters) -> Mesh:
@@ -103,7 +102,7 @@ def build_launcher(p: LauncherParameters) -> Mesh:
                 p.fin_root_chord_m,
                 tip,
                 p.fin_span_m,
-                p.fin_sweep_deg,
+                math.radians(p.fin_sweep_deg),
                 p.fin_thickness_ratio,
                 root_extension=0.25 * r1,
                 n_chord=p.fin_resolution,
@@ -124,6 +123,19 @@ def build_launcher(p: LauncherParameters) -> Mesh:
     return union(parts, ref, symmetric=len(mapping) == p.fin_count, mirror_tags=mapping)
 
 
+def launcher_radii(p: LauncherParameters) -> tuple[None, float | None]:
+    """The ogive nose is sharp (no nose radius); the fins' leading-edge radius at their mean chord [m]
+    (``None`` without fins)."""
+    if p.fin_count == 0:
+        return None, None
+    tip = p.fin_root_chord_m - p.fin_span_m * math.tan(math.radians(p.fin_sweep_deg))
+    return None, naca_leading_edge_radius(p.fin_thickness_ratio, 0.5 * (p.fin_root_chord_m + tip))
+
+
 LAUNCHER = Family(
-    "launcher", LauncherParameters, build_launcher, "two-stage launcher with stabilizer fins (seed 004)"
+    "launcher",
+    LauncherParameters,
+    build_launcher,
+    "two-stage launcher with stabilizer fins (seed 004)",
+    launcher_radii,
 )

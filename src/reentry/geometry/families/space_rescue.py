@@ -14,16 +14,17 @@ in a flat base; the tip fins stand near the wing tips, their trailing edges at t
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
-from pydantic import Field
 
 from reentry.geometry.components import fin, union
-from reentry.geometry.families.base import Family, FamilyParameters
+from reentry.geometry.families.base import Family, FamilyParameters, parameter
 from reentry.geometry.families.blended import (
     BlendedBody,
     blended_mesh,
     bspline_profile,
+    edge_radius,
     mean_aerodynamic_chord,
     nose_blend,
     tagged,
@@ -31,24 +32,25 @@ from reentry.geometry.families.blended import (
 from reentry.geometry.mesh import Mesh, Reference
 
 
+@dataclass(frozen=True)
 class SpaceRescueParameters(FamilyParameters):
-    length_m: float = Field(9.0, ge=4.0, le=20.0, description="body length, nose to base [m] (003: 9 m)")
-    aspect_ratio: float = Field(1.0, ge=0.5, le=2.0, description="delta aspect ratio (003: 1.0)")
-    nose_radius_m: float = Field(0.35, ge=0.1, le=1.0, description="nose radius R_n [m] (003: 0.35 m)")
-    slab_thickness_m: float = Field(0.3, ge=0.06, le=1.0, description="wing slab thickness [m]")
-    lower_squareness: float = Field(10.0, ge=4.0, le=30.0, description="flatness exponent of the bottom")
-    cabin_height_m: float = Field(0.95, ge=0.3, le=2.5, description="cabin fairing height above the slab [m]")
-    cabin_peak_station: float = Field(0.5, ge=0.2, le=0.8, description="station of the cabin peak / length")
-    base_height_ratio: float = Field(0.55, ge=0.1, le=1.0, description="cabin height at the base / peak")
-    fin_height_m: float = Field(1.3, ge=0.2, le=3.0, description="tip-fin height [m]")
-    fin_root_chord_m: float = Field(2.2, ge=0.3, le=5.0, description="tip-fin root chord [m]")
-    fin_tip_chord_m: float = Field(1.0, ge=0.1, le=5.0, description="tip-fin tip chord [m]")
-    fin_sweep_deg: float = Field(45.0, ge=0.0, le=70.0, description="tip-fin leading-edge sweep [deg]")
-    fin_cant_deg: float = Field(0.0, ge=-30.0, le=30.0, description="tip-fin cant, positive outward [deg]")
-    fin_thickness_ratio: float = Field(0.08, ge=0.03, le=0.15, description="tip-fin section (NACA 00tt)")
-    moment_station: float = Field(0.6, ge=0.3, le=0.8, description="moment reference x / length")
-    panel_size_m: float = Field(0.12, ge=0.03, le=1.0, description="target panel edge length [m]")
-    fin_resolution: int = Field(10, ge=4, le=48, description="panels along a fin chord (per surface)")
+    length_m: float = parameter(9.0, ge=4.0, le=20.0, doc="body length, nose to base [m] (003: 9 m)")
+    aspect_ratio: float = parameter(1.0, ge=0.5, le=2.0, doc="delta aspect ratio (003: 1.0)")
+    nose_radius_m: float = parameter(0.35, ge=0.1, le=1.0, doc="nose radius R_n [m] (003: 0.35 m)")
+    slab_thickness_m: float = parameter(0.3, ge=0.06, le=1.0, doc="wing slab thickness [m]")
+    lower_squareness: float = parameter(10.0, ge=4.0, le=30.0, doc="flatness exponent of the bottom")
+    cabin_height_m: float = parameter(0.95, ge=0.3, le=2.5, doc="cabin fairing height above the slab [m]")
+    cabin_peak_station: float = parameter(0.5, ge=0.2, le=0.8, doc="station of the cabin peak / length")
+    base_height_ratio: float = parameter(0.55, ge=0.1, le=1.0, doc="cabin height at the base / peak")
+    fin_height_m: float = parameter(1.3, ge=0.2, le=3.0, doc="tip-fin height [m]")
+    fin_root_chord_m: float = parameter(2.2, ge=0.3, le=5.0, doc="tip-fin root chord [m]")
+    fin_tip_chord_m: float = parameter(1.0, ge=0.1, le=5.0, doc="tip-fin tip chord [m]")
+    fin_sweep_deg: float = parameter(45.0, ge=0.0, le=70.0, doc="tip-fin leading-edge sweep [deg]")
+    fin_cant_deg: float = parameter(0.0, ge=-30.0, le=30.0, doc="tip-fin cant, positive outward [deg]")
+    fin_thickness_ratio: float = parameter(0.08, ge=0.03, le=0.15, doc="tip-fin section (NACA 00tt)")
+    moment_station: float = parameter(0.6, ge=0.3, le=0.8, doc="moment reference x / length")
+    panel_size_m: float = parameter(0.12, ge=0.03, le=1.0, doc="target panel edge length [m]")
+    fin_resolution: int = parameter(10, ge=4, le=48, doc="panels along a fin chord (per surface)")
 
 
 def space_rescue_body(p: SpaceRescueParameters) -> BlendedBody:
@@ -116,7 +118,7 @@ def build_space_rescue(p: SpaceRescueParameters) -> Mesh:
         p.fin_root_chord_m,
         p.fin_tip_chord_m,
         p.fin_height_m,
-        p.fin_sweep_deg,
+        math.radians(p.fin_sweep_deg),
         p.fin_thickness_ratio,
         root_extension=0.25 * p.slab_thickness_m,
         root_extension_direction=[0.0, 0.0, -1.0],
@@ -135,9 +137,15 @@ def build_space_rescue(p: SpaceRescueParameters) -> Mesh:
     return union([hull, right, left], ref, symmetric=True)
 
 
+def space_rescue_radii(p: SpaceRescueParameters) -> tuple[float, float]:
+    """Nose radius R_n (the parameter) and the delta's leading-edge radius at mid semi-span [m]."""
+    return p.nose_radius_m, edge_radius(space_rescue_body(p))
+
+
 SPACE_RESCUE = Family(
     "space_rescue",
     SpaceRescueParameters,
     build_space_rescue,
     "space-rescue lifting body, flat-bottomed delta (seed 003)",
+    space_rescue_radii,
 )

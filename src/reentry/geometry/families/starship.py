@@ -15,72 +15,70 @@ it to 64 m²), l_ref = D, moment point 25 m aft of the nose.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
-from pydantic import Field, model_validator
 
+from reentry.errors import ParameterError
 from reentry.geometry.components import fin, union
-from reentry.geometry.families.base import Family, FamilyParameters
+from reentry.geometry.families.base import Family, FamilyParameters, naca_leading_edge_radius, parameter
 from reentry.geometry.mesh import Mesh, Reference
 from reentry.geometry.primitives import ProfileSegment, _line, ogive_radius, revolve
 
 
+@dataclass(frozen=True)
 class StarshipParameters(FamilyParameters):
-    body_length_m: float = Field(51.0, ge=48.0, le=60.0, description="body length, nose to base [m]")
-    diameter_m: float = Field(9.0, ge=7.0, le=11.0, description="body diameter [m]")
-    ogive_length_m: float = Field(13.0, ge=9.0, le=18.0, description="tangent-ogive nose length [m]")
-    front_fin_x_m: float = Field(
-        2.6, ge=1.5, le=5.0, description="front fins' leading point aft of the nose [m]"
+    body_length_m: float = parameter(51.0, ge=48.0, le=60.0, doc="body length, nose to base [m]")
+    diameter_m: float = parameter(9.0, ge=7.0, le=11.0, doc="body diameter [m]")
+    ogive_length_m: float = parameter(13.0, ge=9.0, le=18.0, doc="tangent-ogive nose length [m]")
+    front_fin_x_m: float = parameter(2.6, ge=1.5, le=5.0, doc="front fins' leading point aft of the nose [m]")
+    front_root_chord_m: float = parameter(3.5, ge=2.5, le=5.0, doc="front fin root chord [m]")
+    front_tip_chord_m: float = parameter(2.2, ge=1.2, le=3.5, doc="front fin tip chord [m]")
+    front_span_m: float = parameter(3.0, ge=2.0, le=4.5, doc="front fin span [m]")
+    front_sweep_deg: float = parameter(30.0, ge=10.0, le=45.0, doc="front fin leading-edge sweep [deg]")
+    front_root_angle_deg: float = parameter(
+        22.0, ge=10.0, le=30.0, doc="front root chord angle about Z [deg]"
     )
-    front_root_chord_m: float = Field(3.5, ge=2.5, le=5.0, description="front fin root chord [m]")
-    front_tip_chord_m: float = Field(2.2, ge=1.2, le=3.5, description="front fin tip chord [m]")
-    front_span_m: float = Field(3.0, ge=2.0, le=4.5, description="front fin span [m]")
-    front_sweep_deg: float = Field(30.0, ge=10.0, le=45.0, description="front fin leading-edge sweep [deg]")
-    front_root_angle_deg: float = Field(
-        22.0, ge=10.0, le=30.0, description="front root chord angle about Z [deg]"
+    rear_fin_x_m: float = parameter(
+        37.8, ge=34.0, le=39.0, doc="rear fins' leading point aft of the nose [m]"
     )
-    rear_fin_x_m: float = Field(
-        37.8, ge=34.0, le=39.0, description="rear fins' leading point aft of the nose [m]"
+    rear_fin_azimuth_deg: float = parameter(
+        30.0, ge=20.0, le=40.0, doc="rear fin root below the XY plane [deg]"
     )
-    rear_fin_azimuth_deg: float = Field(
-        30.0, ge=20.0, le=40.0, description="rear fin root below the XY plane [deg]"
-    )
-    rear_root_chord_m: float = Field(11.4, ge=9.0, le=12.0, description="rear fin root chord [m]")
-    rear_tip_chord_m: float = Field(3.7, ge=2.5, le=5.0, description="rear fin tip chord [m]")
-    rear_span_m: float = Field(6.2, ge=4.5, le=8.0, description="rear fin span [m]")
-    rear_sweep_deg: float = Field(64.0, ge=50.0, le=70.0, description="rear fin leading-edge sweep [deg]")
-    fin_thickness_ratio: float = Field(0.10, ge=0.04, le=0.2, description="fin section thickness (NACA 00tt)")
-    front_fin_deg: float = Field(
-        0.0, ge=-90.0, le=90.0, description="front fin control angle, negative up [deg]"
-    )
-    rear_fin_deg: float = Field(
-        0.0, ge=-60.0, le=120.0, description="rear fin control angle, negative up [deg]"
-    )
-    dorsal_fin: bool = Field(True, description="include the fixed dorsal (vertical) fin")
-    moment_reference_x_m: float = Field(
-        25.0, ge=20.0, le=32.0, description="moment reference aft of nose [m]"
-    )
-    n_theta: int = Field(76, ge=16, le=512, description="panels around the body")
-    fin_resolution: int = Field(16, ge=4, le=64, description="panels along a fin chord (per surface)")
+    rear_root_chord_m: float = parameter(11.4, ge=9.0, le=12.0, doc="rear fin root chord [m]")
+    rear_tip_chord_m: float = parameter(3.7, ge=2.5, le=5.0, doc="rear fin tip chord [m]")
+    rear_span_m: float = parameter(6.2, ge=4.5, le=8.0, doc="rear fin span [m]")
+    rear_sweep_deg: float = parameter(64.0, ge=50.0, le=70.0, doc="rear fin leading-edge sweep [deg]")
+    fin_thickness_ratio: float = parameter(0.10, ge=0.04, le=0.2, doc="fin section thickness (NACA 00tt)")
+    front_fin_deg: float = parameter(0.0, ge=-90.0, le=90.0, doc="front fin control angle, negative up [deg]")
+    rear_fin_deg: float = parameter(0.0, ge=-60.0, le=120.0, doc="rear fin control angle, negative up [deg]")
+    dorsal_fin: bool = parameter(True, doc="include the fixed dorsal (vertical) fin")
+    moment_reference_x_m: float = parameter(25.0, ge=20.0, le=32.0, doc="moment reference aft of nose [m]")
+    n_theta: int = parameter(76, ge=16, le=512, doc="panels around the body")
+    fin_resolution: int = parameter(16, ge=4, le=64, doc="panels along a fin chord (per surface)")
 
-    @model_validator(mode="after")
-    def _fits(self) -> StarshipParameters:
+    def check(self) -> None:
         if self.ogive_length_m < self.diameter_m / 2.0:
-            raise ValueError(
-                f"ogive_length_m {self.ogive_length_m} must be at least the radius (tangent ogive)"
+            raise ParameterError(
+                "ogive_length_m", f"{self.ogive_length_m} must be at least the radius (tangent ogive)"
             )
         if self.ogive_length_m >= self.body_length_m:
-            raise ValueError(f"ogive_length_m {self.ogive_length_m} must be shorter than body_length_m")
+            raise ParameterError(
+                "ogive_length_m", f"{self.ogive_length_m} must be shorter than body_length_m"
+            )
         end = self.rear_fin_x_m + self.rear_root_chord_m
         if end > self.body_length_m:
-            raise ValueError(
+            raise ParameterError(
+                "rear_root_chord_m",
                 f"rear_fin_x_m + rear_root_chord_m = {end:g} m runs past the base at body_length_m "
-                f"{self.body_length_m:g} m"
+                f"{self.body_length_m:g} m",
             )
         front_end = self.front_fin_x_m + self.front_root_chord_m
         if front_end >= self.rear_fin_x_m:
-            raise ValueError(f"front fins (ending at {front_end:g} m) overlap the rear fins at rear_fin_x_m")
-        return self
+            raise ParameterError(
+                "front_root_chord_m",
+                f"front fins (ending at {front_end:g} m) overlap the rear fins at rear_fin_x_m",
+            )
 
 
 def _body_radius(p: StarshipParameters, x: float) -> tuple[float, float]:
@@ -134,7 +132,7 @@ def build_starship(p: StarshipParameters) -> Mesh:
         p.front_root_chord_m,
         p.front_tip_chord_m,
         p.front_span_m,
-        p.front_sweep_deg,
+        math.radians(p.front_sweep_deg),
         p.fin_thickness_ratio,
         root_extension=0.35 * rf,
         root_extension_direction=inward_f,
@@ -155,7 +153,7 @@ def build_starship(p: StarshipParameters) -> Mesh:
         p.rear_root_chord_m,
         p.rear_tip_chord_m,
         p.rear_span_m,
-        p.rear_sweep_deg,
+        math.radians(p.rear_sweep_deg),
         p.fin_thickness_ratio,
         root_extension=0.3 * r,
         root_extension_direction=inward_r,
@@ -179,7 +177,7 @@ def build_starship(p: StarshipParameters) -> Mesh:
                 p.rear_root_chord_m,
                 p.rear_tip_chord_m,
                 p.rear_span_m,
-                p.rear_sweep_deg,
+                math.radians(p.rear_sweep_deg),
                 p.fin_thickness_ratio,
                 root_extension=0.3 * r,
                 root_extension_direction=[0.0, 0.0, -1.0],
@@ -192,6 +190,17 @@ def build_starship(p: StarshipParameters) -> Mesh:
     return union(parts, ref, symmetric=True)
 
 
+def starship_radii(p: StarshipParameters) -> tuple[None, float]:
+    """The tangent-ogive nose is sharp (no nose radius); the front fins' leading-edge radius at their
+    mean chord [m]."""
+    chord = 0.5 * (p.front_root_chord_m + p.front_tip_chord_m)
+    return None, naca_leading_edge_radius(p.fin_thickness_ratio, chord)
+
+
 STARSHIP = Family(
-    "starship", StarshipParameters, build_starship, "Starship-like vehicle with actuated fins (seed 002)"
+    "starship",
+    StarshipParameters,
+    build_starship,
+    "Starship-like vehicle with actuated fins (seed 002)",
+    starship_radii,
 )

@@ -1,0 +1,117 @@
+"""Settings of the aerodynamic models: the panel method's options and the regime boundaries (Mach bands
+of the panel method, the transonic blend and the inclination methods). Plain frozen dataclasses, shared
+by :mod:`.potential`, :mod:`.gothert` and :mod:`.regimes` (they sit below all three)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+from reentry.aero.names import BAND_REGIMES, COMPRESSIBILITY, INDUCED_DRAG, REGIMES
+
+MAX_PANELS = 12_000  # a dense 12,000² matrix is 1.15 GB; beyond that ask for a coarser mesh
+GOTHERT_BETA_NODES = (1.0, 0.8, 0.6, 0.4)  # β = √(1 − M²) of the solved bodies: Mach 0, 0.6, 0.8, 0.917
+GOTHERT_MACH_LIMIT = math.sqrt(1.0 - min(GOTHERT_BETA_NODES) ** 2)
+BLEND_STEP = 0.005  # Mach step of the central differences at the blend boundaries
+
+
+@dataclass(frozen=True)
+class PotentialOptions:
+    """Settings of the panel method.
+
+    compressibility: ``prandtl_glauert``, ``karman_tsien`` or ``none``; mach_limit: highest Mach number
+    accepted (the corrections fail as M → 1); trailing_edge_angle [rad]: an edge is a trailing edge
+    when the normals of its two panels differ by more than this (a thin edge that folds back) and both
+    panels lie ahead of it; wake_tags: only edges between panels with these tags shed a wake (empty:
+    any); wake_length: wake length in reference lengths; base_tags: panels of blunt flat-bottomed bases
+    whose lower rim sheds a wake as a thick trailing edge (default none: on a body of revolution it
+    over-predicts lift); far_field: distance in panel diameters beyond
+    which point-singularity approximations are used; max_panels: refuse larger meshes (dense matrices);
+    max_aspect_ratio: panels with (longest edge)² / area above it are slivers whose μ is the mean of
+    their neighbours' instead of a collocation equation of their own.
+    """
+
+    compressibility: str = "prandtl_glauert"
+    mach_limit: float = 0.95
+    trailing_edge_angle: float = math.radians(100.0)
+    wake_tags: tuple[str, ...] = ()
+    wake_length: float = 30.0
+    base_tags: tuple[str, ...] = ()
+    far_field: float = 6.0
+    max_panels: int = MAX_PANELS
+    max_aspect_ratio: float = 200.0
+
+    def __post_init__(self) -> None:
+        if self.compressibility not in COMPRESSIBILITY:
+            raise ValueError(
+                f"unknown compressibility correction {self.compressibility!r}; expected one of "
+                + ", ".join(COMPRESSIBILITY)
+            )
+        if not 0.0 < self.mach_limit < 1.0:
+            raise ValueError(f"potential mach_limit must be in (0, 1), got {self.mach_limit}")
+        if not math.radians(60.0) <= self.trailing_edge_angle < math.pi:
+            raise ValueError(
+                "trailing_edge_angle must be in [60, 180) deg, "
+                f"got {math.degrees(self.trailing_edge_angle):g} deg"
+            )
+        if not self.wake_length > 0.0 or not self.far_field >= 2.0:
+            raise ValueError("wake_length must be positive and far_field at least 2 panel diameters")
+
+
+@dataclass(frozen=True)
+class RegimeBand:
+    """Force ``regime`` ("potential" or "inclination") for mach_min <= M <= mach_max."""
+
+    mach_min: float
+    mach_max: float
+    regime: str
+
+    def __post_init__(self) -> None:
+        if self.regime not in BAND_REGIMES:
+            raise ValueError(f"a regime band needs potential or inclination, got {self.regime!r}")
+        if not 0.0 <= self.mach_min < self.mach_max:
+            raise ValueError(
+                f"regime band needs 0 <= mach_min < mach_max, got {self.mach_min}, {self.mach_max}"
+            )
+        if self.regime == "inclination" and self.mach_min <= 1.0:
+            raise ValueError(f"inclination methods need supersonic flow: band from Mach {self.mach_min}")
+
+
+@dataclass(frozen=True)
+class RegimeOptions:
+    """Regime boundaries (M₁ = subsonic_mach_max, M₂ = supersonic_mach_min), band overrides, panel-method
+    settings (Göthert's rule by default), induced drag ("trefftz" or "pressure"), low-speed friction
+    on/off, the altitude used for its Reynolds number where a condition has none [m], and ``only``: one
+    regime at every Mach number."""
+
+    subsonic_mach_max: float = 0.8
+    supersonic_mach_min: float = 1.2
+    bands: tuple[RegimeBand, ...] = ()
+    potential: PotentialOptions = field(default_factory=lambda: PotentialOptions(compressibility="gothert"))
+    induced_drag: str = "trefftz"
+    low_speed_friction: bool = True
+    friction_altitude: float = 0.0
+    only: str | None = None
+
+    def __post_init__(self) -> None:
+        m1, m2 = self.subsonic_mach_max, self.supersonic_mach_min
+        if not 0.0 < m1 < 1.0 < m2:
+            raise ValueError(
+                f"regime boundaries need 0 < subsonic_mach_max < 1 < supersonic_mach_min, got {m1}, {m2}"
+            )
+        limit = self.potential.mach_limit
+        if self.potential.compressibility == "gothert":
+            limit = min(limit, GOTHERT_MACH_LIMIT)
+        if m1 + BLEND_STEP >= limit:
+            raise ValueError(
+                f"subsonic_mach_max {m1} must lie below the potential method's Mach limit {limit:.3f} "
+                f"(less {BLEND_STEP})"
+            )
+        if self.induced_drag not in INDUCED_DRAG:
+            raise ValueError(f"induced_drag must be trefftz or pressure, got {self.induced_drag!r}")
+
+    def forced(self, regime: str) -> RegimeOptions:
+        """These options with one regime over every Mach number (the CLI's --regime)."""
+        if regime not in REGIMES:
+            raise ValueError(f"unknown regime {regime!r}; expected one of {', '.join(REGIMES)}")
+        return replace(self, only=None if regime == "auto" else regime)
