@@ -120,3 +120,37 @@ def test_console_script_exit_status(tmp_path):
     assert r.returncode == 2
     assert "Traceback" not in r.stderr and r.stderr.count("\n") == 1
     assert "atmosphere.model" in r.stderr
+
+
+def test_version_loads_no_numerical_library():
+    """``reentry --version`` builds the whole parser but imports neither scipy nor numpy (the commands
+    import them when they run): the installed entry point answers in a few hundredths of a second."""
+    code = (
+        "import sys\n"
+        "from reentry.cli.main import main\n"
+        "try:\n    main(['--version'])\nexcept SystemExit:\n    pass\n"
+        "print(','.join(m for m in ('scipy', 'numpy', 'pydantic', 'numba') if m in sys.modules))"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert r.stdout.startswith("reentry ")
+    assert r.stdout.splitlines()[-1] == ""
+
+
+def test_only_project_errors_are_user_errors(monkeypatch, capsys):
+    """main turns a ReentryError into one line and exit status 2; any other exception is a bug and
+    propagates (no blanket ValueError)."""
+    from reentry.cli import geometry
+    from reentry.errors import ParameterError
+
+    def bad(_args):
+        raise ParameterError("span_m", "30 is outside [5, 11]")
+
+    def bug(_args):
+        raise ValueError("a bug")
+
+    monkeypatch.setattr(geometry, "_cmd_check", bad)
+    assert main(["check", "x.toml"]) == 2
+    assert capsys.readouterr().err == "reentry: error: span_m: 30 is outside [5, 11]\n"
+    monkeypatch.setattr(geometry, "_cmd_check", bug)
+    with pytest.raises(ValueError, match="a bug"):
+        main(["check", "x.toml"])

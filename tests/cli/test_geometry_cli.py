@@ -75,11 +75,11 @@ def test_set_overrides_a_parameter(capsys):
     [
         (
             ["--set", "rear_fin_deg=200"],
-            "vehicle.parameters.rear_fin_deg: Input should be less than or equal to 120",
+            "vehicle.parameters.rear_fin_deg: 200 is outside [-60, 120]",
         ),
         (["--set", "rear_fin_deg"], "expected NAME=VALUE"),
         (["--set", "rear_fin_deg=abc"], "not a number"),
-        (["--set", "fin_count=3"], "vehicle.parameters.fin_count: unknown key"),
+        (["--set", "fin_count=3"], "vehicle.parameters.fin_count: unknown parameter"),
         (["--export", "x.ply"], "unknown mesh format"),
     ],
 )

@@ -16,6 +16,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from reentry.errors import InputError
+
 if TYPE_CHECKING:
     from reentry.geometry.mesh import Reference
 
@@ -63,10 +65,10 @@ class FlightConditions:
         names = [f.name for f in fields(self)]
         for name, a in zip(names, arrays, strict=True):
             if name != "altitude" and not np.all(np.isfinite(a)):
-                raise ValueError(f"flight condition {name} contains NaN or inf")
+                raise InputError("", f"flight condition {name} contains NaN or inf")
             object.__setattr__(self, name, np.array(a, dtype=float))
         if np.any(self.mach <= 0.0):
-            raise ValueError(f"Mach number must be positive, got {float(self.mach.min())}")
+            raise InputError("", f"Mach number must be positive, got {float(self.mach.min())}")
 
     @classmethod
     def grid(

@@ -31,6 +31,7 @@ from reentry.aero.inclination import _method_groups, inclination_coefficients
 from reentry.aero.model import FrictionModel, PressureModel
 from reentry.aero.pressure import base_cp
 from reentry.aero.regimes import MultiRegimeModel
+from reentry.errors import InputError
 from reentry.geometry.families import build_family
 from reentry.geometry.mesh import Mesh, Reference
 
@@ -54,7 +55,7 @@ class Grid:
         for name in ("mach", "alpha", "beta"):
             v = tuple(float(x) for x in getattr(self, name))
             if not v or any(b <= a for a, b in itertools.pairwise(v)):
-                raise ValueError(f"grid axis {name} must be non-empty and strictly increasing")
+                raise InputError("", f"grid axis {name} must be non-empty and strictly increasing")
             object.__setattr__(self, name, v)
         if self.altitude is not None:
             object.__setattr__(self, "altitude", tuple(float(x) for x in self.altitude))
@@ -205,15 +206,17 @@ class AeroDatabase:
 
         path = Path(path)
         if not path.is_file():
-            raise ValueError(f"{path}: no such aerodynamic database")
+            raise InputError("", f"{path}: no such aerodynamic database")
         try:
             with xr.open_dataset(path, engine="scipy") as ds:
                 ds = ds.load()
         except Exception as exc:
-            raise ValueError(f"{path}: not a readable netCDF aerodynamic database ({exc})") from None
+            raise InputError("", f"{path}: not a readable netCDF aerodynamic database ({exc})") from None
         missing = [v for v in VARIABLES if v not in ds]
         if missing or "reference_area_m2" not in ds.attrs:
-            raise ValueError(f"{path}: not a reentry aerodynamic database (missing {missing or 'metadata'})")
+            raise InputError(
+                "", f"{path}: not a reentry aerodynamic database (missing {missing or 'metadata'})"
+            )
         return cls(ds)
 
     def to_csv(self, path: str | Path) -> Path:
@@ -244,7 +247,7 @@ class AeroDatabase:
         controls = dict(controls or {})
         unknown = [k for k in controls if k not in self.control_names]
         if unknown:
-            raise ValueError(f"unknown control {unknown[0]!r}; the database has {self.control_names}")
+            raise InputError("", f"unknown control {unknown[0]!r}; the database has {self.control_names}")
         query = {
             "mach": mach,
             "alpha_deg": np.degrees(alpha),
@@ -253,7 +256,7 @@ class AeroDatabase:
         }
         for k in self.control_names:
             if k not in controls:
-                raise ValueError(f"control {k!r} is a database axis: give its value")
+                raise InputError("", f"control {k!r} is a database axis: give its value")
             query[k] = controls[k]
         dims = list(ds[VARIABLES[0]].dims)
         arrays = np.broadcast_arrays(*(np.asarray(query[d], dtype=float) for d in dims))
@@ -265,16 +268,17 @@ class AeroDatabase:
                     q, coord[0], equal_nan=True
                 ):
                     if extrapolation == "error" and not (d == "altitude_m" and np.isnan(coord[0])):
-                        raise ValueError(
-                            f"{d} = {float(q.flat[0]):g} is off the database's single value {coord[0]:g}"
+                        raise InputError(
+                            "", f"{d} = {float(q.flat[0]):g} is off the database's single value {coord[0]:g}"
                         )
                 continue
             lo, hi = coord[0], coord[-1]
             if extrapolation == "error" and (np.nanmin(q) < lo - 1e-9 or np.nanmax(q) > hi + 1e-9):
                 bad = q[(q < lo - 1e-9) | (q > hi + 1e-9)].flat[0]
-                raise ValueError(
+                raise InputError(
+                    "",
                     f"{d} = {bad:g} is outside the database range {lo:g} to {hi:g} "
-                    "(choose extrapolation='clamp' or 'extrapolate')"
+                    "(choose extrapolation='clamp' or 'extrapolate')",
                 )
             if extrapolation == "clamp":
                 q = np.clip(q, lo, hi)
@@ -283,9 +287,10 @@ class AeroDatabase:
         if method == "pchip":
             few = [dims[i] for i, c in axes if c.size < 4]
             if few:
-                raise ValueError(
+                raise InputError(
+                    "",
                     f"smooth (pchip) interpolation needs at least 4 grid values on every varying axis; "
-                    f"{few[0]} has fewer (use method='linear')"
+                    f"{few[0]} has fewer (use method='linear')",
                 )
         out = {}
         for v in variables:

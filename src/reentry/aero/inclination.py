@@ -16,6 +16,7 @@ from reentry.aero.friction import wall_shear
 from reentry.aero.model import FrictionModel, PressureModel
 from reentry.aero.pressure import base_cp, panel_cp
 from reentry.atmosphere.us76 import US76_ATMOSPHERE
+from reentry.errors import InputError
 from reentry.geometry.mesh import Mesh, MeshError, Reference
 
 FloatArray = NDArray[np.float64]
@@ -75,7 +76,7 @@ def inclination_coefficients(
     model = model or PressureModel()
     if friction is not None:
         if np.any(~np.isfinite(conditions.altitude)):
-            raise ValueError("skin friction needs an altitude for every flight condition")
+            raise InputError("", "skin friction needs an altitude for every flight condition")
         air = (atmosphere or US76_ATMOSPHERE)(conditions.altitude)
     na = mesh.area_vectors
     r = mesh.centroids - np.asarray(ref.moment_point)

@@ -18,6 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 from reentry.aero.coefficients import FlightConditions, body_axes
 from reentry.atmosphere.us76 import US76_ATMOSPHERE
 from reentry.constants import G0
+from reentry.errors import InputError
 from reentry.geometry.mesh import Mesh, Reference
 
 FloatArray = NDArray[np.float64]
@@ -33,7 +34,7 @@ def turbulent_skin_friction(reynolds: ArrayLike, mach: ArrayLike) -> FloatArray:
 def body_form_factor(fineness: float) -> float:
     """Raymer eq. 12.31: FF = 1 + 60/f³ + f/400 for a body of fineness ratio f = l/d."""
     if not fineness > 0.0:
-        raise ValueError(f"fineness ratio must be positive, got {fineness}")
+        raise InputError("", f"fineness ratio must be positive, got {fineness}")
     return 1.0 + 60.0 / fineness**3 + fineness / 400.0
 
 
@@ -41,7 +42,7 @@ def fineness_ratio(mesh: Mesh) -> float:
     """Length over the diameter of the circle with the vehicle's frontal (y–z projected) area."""
     frontal = 0.5 * float(np.sum(np.abs(mesh.area_vectors[:, 0])))
     if frontal <= 0.0:
-        raise ValueError("the mesh has no frontal area")
+        raise InputError("", "the mesh has no frontal area")
     return mesh.length / np.sqrt(4.0 * frontal / np.pi)
 
 
@@ -83,8 +84,8 @@ def touchdown_speed(
     default). NaN where C_L ≤ 0 (no lift to land on)."""
     cl = np.asarray(lift_coefficient, float)
     if not (mass > 0.0 and reference_area > 0.0 and density > 0.0):
-        raise ValueError(
-            f"mass, reference area and density must be positive, got {mass}, {reference_area}, {density}"
+        raise InputError(
+            "", f"mass, reference area and density must be positive, got {mass}, {reference_area}, {density}"
         )
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(cl > 0.0, np.sqrt(2.0 * mass * g / (density * reference_area * cl)), np.nan)

@@ -10,6 +10,7 @@ from reentry.aero.names import COMPRESSION_METHODS as COMPRESSION
 from reentry.aero.names import EXPANSION_METHODS as EXPANSION
 from reentry.aero.names import FRICTION_STATES, METHOD_PRESETS
 from reentry.aero.options import PotentialOptions, RegimeBand, RegimeOptions
+from reentry.errors import InputError
 
 
 @dataclass(frozen=True)
@@ -21,12 +22,13 @@ class SurfaceMethods:
 
     def __post_init__(self) -> None:
         if self.compression not in COMPRESSION:
-            raise ValueError(
-                f"unknown compression method {self.compression!r}; expected one of {', '.join(COMPRESSION)}"
+            raise InputError(
+                "",
+                f"unknown compression method {self.compression!r}; expected one of {', '.join(COMPRESSION)}",
             )
         if self.expansion not in EXPANSION:
-            raise ValueError(
-                f"unknown expansion method {self.expansion!r}; expected one of {', '.join(EXPANSION)}"
+            raise InputError(
+                "", f"unknown expansion method {self.expansion!r}; expected one of {', '.join(EXPANSION)}"
             )
 
 
@@ -44,11 +46,15 @@ class FrictionModel:
 
     def __post_init__(self) -> None:
         if not self.wall_temperature > 0.0:
-            raise ValueError(f"wall temperature must be positive, got {self.wall_temperature}")
+            raise InputError("", f"wall temperature must be positive, got {self.wall_temperature}")
         if not self.transition_reynolds > 0.0:
-            raise ValueError(f"transition Reynolds number must be positive, got {self.transition_reynolds}")
+            raise InputError(
+                "", f"transition Reynolds number must be positive, got {self.transition_reynolds}"
+            )
         if self.state not in FRICTION_STATES:
-            raise ValueError(f"friction state must be transition, laminar or turbulent, got {self.state!r}")
+            raise InputError(
+                "", f"friction state must be transition, laminar or turbulent, got {self.state!r}"
+            )
 
 
 @dataclass(frozen=True)
@@ -90,7 +96,7 @@ def sim_preset(name: str, nose_tags: tuple[str, ...] = ("nose",)) -> PressureMod
     wedge), Prandtl–Meyer on every leeward panel."""
     key = name.upper().replace("_", "-")
     if key not in METHOD_PRESETS:
-        raise ValueError(f"unknown method preset {name!r}; expected SIM-I or SIM-II")
+        raise InputError("", f"unknown method preset {name!r}; expected SIM-I or SIM-II")
     body = "tangent_cone" if key == "SIM-I" else "tangent_wedge"
     return PressureModel(
         SurfaceMethods(body, "prandtl_meyer"),

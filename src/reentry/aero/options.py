@@ -8,6 +8,7 @@ import math
 from dataclasses import dataclass, field, replace
 
 from reentry.aero.names import BAND_REGIMES, COMPRESSIBILITY, INDUCED_DRAG, REGIMES
+from reentry.errors import InputError
 
 MAX_PANELS = 12_000  # a dense 12,000² matrix is 1.15 GB; beyond that ask for a coarser mesh
 GOTHERT_BETA_NODES = (1.0, 0.8, 0.6, 0.4)  # β = √(1 − M²) of the solved bodies: Mach 0, 0.6, 0.8, 0.917
@@ -43,19 +44,21 @@ class PotentialOptions:
 
     def __post_init__(self) -> None:
         if self.compressibility not in COMPRESSIBILITY:
-            raise ValueError(
+            raise InputError(
+                "",
                 f"unknown compressibility correction {self.compressibility!r}; expected one of "
-                + ", ".join(COMPRESSIBILITY)
+                + ", ".join(COMPRESSIBILITY),
             )
         if not 0.0 < self.mach_limit < 1.0:
-            raise ValueError(f"potential mach_limit must be in (0, 1), got {self.mach_limit}")
+            raise InputError("", f"potential mach_limit must be in (0, 1), got {self.mach_limit}")
         if not math.radians(60.0) <= self.trailing_edge_angle < math.pi:
-            raise ValueError(
+            raise InputError(
+                "",
                 "trailing_edge_angle must be in [60, 180) deg, "
-                f"got {math.degrees(self.trailing_edge_angle):g} deg"
+                f"got {math.degrees(self.trailing_edge_angle):g} deg",
             )
         if not self.wake_length > 0.0 or not self.far_field >= 2.0:
-            raise ValueError("wake_length must be positive and far_field at least 2 panel diameters")
+            raise InputError("", "wake_length must be positive and far_field at least 2 panel diameters")
 
 
 @dataclass(frozen=True)
@@ -68,13 +71,13 @@ class RegimeBand:
 
     def __post_init__(self) -> None:
         if self.regime not in BAND_REGIMES:
-            raise ValueError(f"a regime band needs potential or inclination, got {self.regime!r}")
+            raise InputError("", f"a regime band needs potential or inclination, got {self.regime!r}")
         if not 0.0 <= self.mach_min < self.mach_max:
-            raise ValueError(
-                f"regime band needs 0 <= mach_min < mach_max, got {self.mach_min}, {self.mach_max}"
+            raise InputError(
+                "", f"regime band needs 0 <= mach_min < mach_max, got {self.mach_min}, {self.mach_max}"
             )
         if self.regime == "inclination" and self.mach_min <= 1.0:
-            raise ValueError(f"inclination methods need supersonic flow: band from Mach {self.mach_min}")
+            raise InputError("", f"inclination methods need supersonic flow: band from Mach {self.mach_min}")
 
 
 @dataclass(frozen=True)
@@ -96,22 +99,23 @@ class RegimeOptions:
     def __post_init__(self) -> None:
         m1, m2 = self.subsonic_mach_max, self.supersonic_mach_min
         if not 0.0 < m1 < 1.0 < m2:
-            raise ValueError(
-                f"regime boundaries need 0 < subsonic_mach_max < 1 < supersonic_mach_min, got {m1}, {m2}"
+            raise InputError(
+                "", f"regime boundaries need 0 < subsonic_mach_max < 1 < supersonic_mach_min, got {m1}, {m2}"
             )
         limit = self.potential.mach_limit
         if self.potential.compressibility == "gothert":
             limit = min(limit, GOTHERT_MACH_LIMIT)
         if m1 + BLEND_STEP >= limit:
-            raise ValueError(
+            raise InputError(
+                "",
                 f"subsonic_mach_max {m1} must lie below the potential method's Mach limit {limit:.3f} "
-                f"(less {BLEND_STEP})"
+                f"(less {BLEND_STEP})",
             )
         if self.induced_drag not in INDUCED_DRAG:
-            raise ValueError(f"induced_drag must be trefftz or pressure, got {self.induced_drag!r}")
+            raise InputError("", f"induced_drag must be trefftz or pressure, got {self.induced_drag!r}")
 
     def forced(self, regime: str) -> RegimeOptions:
         """These options with one regime over every Mach number (the CLI's --regime)."""
         if regime not in REGIMES:
-            raise ValueError(f"unknown regime {regime!r}; expected one of {', '.join(REGIMES)}")
+            raise InputError("", f"unknown regime {regime!r}; expected one of {', '.join(REGIMES)}")
         return replace(self, only=None if regime == "auto" else regime)

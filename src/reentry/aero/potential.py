@@ -43,6 +43,7 @@ from reentry.aero.coefficients import AeroCoefficients, FlightConditions, body_a
 from reentry.aero.options import GOTHERT_BETA_NODES, PotentialOptions
 from reentry.aero.panel_kernels import _flat_panels, _influence
 from reentry.aero.pressure import base_cp
+from reentry.errors import InputError
 from reentry.geometry.mesh import Mesh, MeshError, Reference
 
 FloatArray = NDArray[np.float64]
@@ -372,8 +373,8 @@ def compressible_cp(
     if method == "karman_tsien":
         return cp0 / (beta + m**2 / (1.0 + beta) * cp0 / 2.0)
     if method == "gothert":
-        raise ValueError("Göthert's rule transforms the body, not C_p: use GothertModel")
-    raise ValueError(f"unknown compressibility correction {method!r}")
+        raise InputError("", "Göthert's rule transforms the body, not C_p: use GothertModel")
+    raise InputError("", f"unknown compressibility correction {method!r}")
 
 
 def potential_coefficients(
@@ -390,16 +391,17 @@ def potential_coefficients(
     panel method resolves poorly) by the Trefftz-plane induced drag times 1/β; the forces normal to the
     freestream and the moments of the pressure integration are kept."""
     if induced_drag not in ("pressure", "trefftz"):
-        raise ValueError(f"induced_drag must be pressure or trefftz, got {induced_drag!r}")
+        raise InputError("", f"induced_drag must be pressure or trefftz, got {induced_drag!r}")
     mesh = solver.mesh
     ref = reference or mesh.reference
     if ref is None:
         raise MeshError("the mesh has no reference quantities; pass reference=Reference(...)")
     lim = solver.options.mach_limit
     if np.any(conditions.mach >= lim):
-        raise ValueError(
+        raise InputError(
+            "",
             "the potential-flow method is subsonic: Mach must be below "
-            f"{lim}, got {float(conditions.mach.max())}"
+            f"{lim}, got {float(conditions.mach.max())}",
         )
     pairs = np.stack([conditions.alpha, conditions.beta], axis=1)
     uniq, inverse = np.unique(pairs, axis=0, return_inverse=True)
@@ -461,7 +463,7 @@ class GothertModel:
         nodes: tuple[float, ...] = GOTHERT_BETA_NODES,
     ) -> None:
         if not nodes or any(not 0.0 < b <= 1.0 for b in nodes) or len(set(nodes)) != len(nodes):
-            raise ValueError(f"Göthert nodes must be distinct values of β in (0, 1], got {nodes}")
+            raise InputError("", f"Göthert nodes must be distinct values of β in (0, 1], got {nodes}")
         self.mesh = mesh
         self.options = options or PotentialOptions(compressibility="gothert")
         self.nodes = tuple(float(b) for b in nodes)
@@ -511,7 +513,7 @@ class GothertModel:
     def surface_cp(self, mach: float, alpha: float, sideslip: float) -> FloatArray:
         """Per-panel C_p (P,) at one condition: the nodes' C'_p/β² times β, cubic in β, divided by β."""
         if not 0.0 < mach <= self.mach_limit:
-            raise ValueError(f"Göthert's rule is solved up to Mach {self.mach_limit:.3f}, got {mach}")
+            raise InputError("", f"Göthert's rule is solved up to Mach {self.mach_limit:.3f}, got {mach}")
         d = FlightConditions(
             np.array([0.5]), np.array([alpha]), np.array([sideslip]), np.nan
         ).flow_directions()
@@ -532,9 +534,10 @@ class GothertModel:
         """Sums (n, 6) for every condition: the cubic in β through the nodes' β·sums, divided by β
         (``base_tags`` panels left out)."""
         if np.any(conditions.mach > self.mach_limit):
-            raise ValueError(
+            raise InputError(
+                "",
                 f"Göthert's rule is solved up to Mach {self.mach_limit:.3f}, "
-                f"got {float(conditions.mach.max())}"
+                f"got {float(conditions.mach.max())}",
             )
         pairs = np.stack([conditions.alpha, conditions.beta], axis=1)
         uniq, inverse = np.unique(pairs, axis=0, return_inverse=True)

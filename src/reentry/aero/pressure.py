@@ -30,6 +30,7 @@ from numpy.typing import ArrayLike, NDArray
 from reentry.aero import gas
 from reentry.aero.names import COMPRESSION_METHODS, EXPANSION_METHODS
 from reentry.aero.taylor_maccoll import cone_table
+from reentry.errors import InputError
 
 FloatArray = NDArray[np.float64]
 Compression = Literal["newtonian", "modified_newtonian", "tangent_wedge", "tangent_cone", "van_dyke"]
@@ -77,7 +78,7 @@ def compression_cp(
             cp = d**2 * (g + np.sqrt(g**2 + 4.0 / k2))
         cp = np.where(d > 0.0, cp, 0.0)
         return np.minimum(cp, cpm)
-    raise ValueError(f"unknown compression method {method!r}; expected one of {', '.join(COMPRESSION)}")
+    raise InputError("", f"unknown compression method {method!r}; expected one of {', '.join(COMPRESSION)}")
 
 
 def _detached(s2: FloatArray, limit: float, at_limit: float, cpm: float) -> FloatArray:
@@ -105,7 +106,7 @@ def expansion_cp(method: str, mach: float, delta: ArrayLike, gamma: float = 1.4)
             ratio = gas.stagnation_pressure_ratio(mach, gamma) / gas.stagnation_pressure_ratio(m2, gamma)
         ratio = np.where(np.isfinite(ratio), ratio, 0.0)
         return np.maximum((ratio - 1.0) / (0.5 * gamma * mach**2), vac)
-    raise ValueError(f"unknown expansion method {method!r}; expected one of {', '.join(EXPANSION)}")
+    raise InputError("", f"unknown expansion method {method!r}; expected one of {', '.join(EXPANSION)}")
 
 
 def base_cp(mach: ArrayLike) -> FloatArray:

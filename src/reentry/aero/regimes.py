@@ -39,7 +39,7 @@ from reentry.aero.potential import (
     potential_coefficients,
 )
 from reentry.aero.pressure import base_cp
-from reentry.errors import ParameterError
+from reentry.errors import InputError, ParameterError
 from reentry.geometry.mesh import Mesh, MeshError, Reference
 
 FloatArray = NDArray[np.float64]
@@ -189,9 +189,10 @@ class MultiRegimeModel:
         transonic blend mixes forces, not pressures, so it has none."""
         which = str(self.regimes(np.array([mach]))[0])
         if which == "blend":
-            raise ValueError(
+            raise InputError(
+                "",
                 f"no surface pressure at Mach {mach:g}: the transonic band "
-                f"{self.options.subsonic_mach_max:g}–{self.options.supersonic_mach_min:g} blends forces"
+                f"{self.options.subsonic_mach_max:g}–{self.options.supersonic_mach_min:g} blends forces",
             )
         if which == "inclination":
             cond = FlightConditions(np.array([mach]), np.array([alpha]), np.array([sideslip]), np.nan)

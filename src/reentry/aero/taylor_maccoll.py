@@ -30,6 +30,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from reentry.aero.gas import deflection_from_shock
+from reentry.errors import InputError
 
 FloatArray = NDArray[np.float64]
 TABLE_FILE = "data/taylor_maccoll.csv"
@@ -71,8 +72,8 @@ def cone_from_shock(mach: float, shock_angle: float, gamma: float = 1.4) -> tupl
     surface.direction = 1
     sol = solve_ivp(_rhs, (shock_angle, 1e-6), y0, args=(g,), events=surface, rtol=1e-11, atol=1e-13)
     if not sol.t_events[0].size:
-        raise ValueError(
-            f"no cone surface found for M={mach}, shock angle {math.degrees(shock_angle):.3f} deg"
+        raise InputError(
+            "", f"no cone surface found for M={mach}, shock angle {math.degrees(shock_angle):.3f} deg"
         )
     cone = float(sol.t_events[0][0])
     vs = float(np.hypot(*sol.y_events[0][0]))
@@ -87,9 +88,10 @@ def solve_cone(mach: float, cone_angle: float, gamma: float = 1.4) -> ConeSoluti
     beta_max = _beta_of_max_cone(mach, gamma)
     cmax = cone_from_shock(mach, beta_max, gamma)[0]
     if cone_angle > cmax:
-        raise ValueError(
+        raise InputError(
+            "",
             f"shock detaches: cone half-angle {math.degrees(cone_angle):.3f} deg exceeds "
-            f"{math.degrees(cmax):.3f} deg at Mach {mach}"
+            f"{math.degrees(cmax):.3f} deg at Mach {mach}",
         )
     beta = brentq(lambda b: cone_from_shock(mach, b, gamma)[0] - cone_angle, mu + 1e-9, beta_max, xtol=1e-14)
     c, p, ms = cone_from_shock(mach, beta, gamma)

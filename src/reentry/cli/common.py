@@ -1,0 +1,105 @@
+"""Pieces every command shares: the user-error type, option helpers, value parsers, case loading.
+
+Light on purpose (argparse and the name registries only): ``reentry --version`` and ``--help`` load
+nothing numerical.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+from reentry.aero.names import COMPRESSION_METHODS, EXPANSION_METHODS, REGIMES
+from reentry.errors import ReentryError
+
+EXIT_USER_ERROR = 2
+
+
+class UserError(ReentryError):
+    """A problem with what the user asked for on the command line; printed as one line, exit status 2."""
+
+
+def add_methods(parser: argparse.ArgumentParser, regime_help: str) -> None:
+    """--compression, --expansion (one method on every panel) and --regime."""
+    parser.add_argument(
+        "--compression", choices=list(COMPRESSION_METHODS), help="windward method on every panel"
+    )
+    parser.add_argument("--expansion", choices=list(EXPANSION_METHODS), help="leeward method on every panel")
+    parser.add_argument("--regime", choices=list(REGIMES), default=None, help=regime_help)
+
+
+def add_set(parser: argparse.ArgumentParser, help_text: str) -> None:
+    """The repeatable ``--set NAME=VALUE`` family-parameter override every vehicle command takes."""
+    parser.add_argument(
+        "--set", dest="overrides", action="append", default=[], metavar="NAME=VALUE", help=help_text
+    )
+
+
+def load(path: Path):
+    """The validated case file at ``path``."""
+    from reentry.config import load_case
+
+    return load_case(path)
+
+
+def load_vehicle(path: Path):
+    """A case file that must have a ``[vehicle]`` table."""
+    case = load(path)
+    if case.vehicle is None:
+        raise UserError(f"{path}: no [vehicle] table")
+    return case
+
+
+def case_mesh(case, source: str, overrides: dict):
+    """The mesh of the case's ``[vehicle]`` with ``--set`` overrides; a bad parameter is reported at its
+    key path ``vehicle.parameters.<name>`` of the file."""
+    from reentry.cases.build import case_key
+    from reentry.geometry import ReferenceOverride, vehicle_mesh
+
+    v = case.vehicle
+    ref = None
+    if v.reference_area_m2 or v.reference_length_m or v.moment_reference_m:
+        ref = ReferenceOverride(v.reference_area_m2, v.reference_length_m, v.moment_reference_m)
+    with case_key(source, "vehicle.parameters"):
+        return vehicle_mesh(v.family, {**v.parameters, **overrides}, ref)
+
+
+def parse_overrides(items: list[str]) -> dict[str, bool | int | float]:
+    """``NAME=VALUE`` strings to values (TOML syntax for the value: numbers, true/false)."""
+    import tomllib
+
+    out: dict[str, bool | int | float] = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        name = name.strip().removeprefix("vehicle.parameters.")
+        if not sep or not name:
+            raise UserError(f"--set {item!r}: expected NAME=VALUE")
+        try:
+            parsed = tomllib.loads(f"v = {value.strip()}")["v"]
+        except tomllib.TOMLDecodeError:
+            raise UserError(f"--set {item!r}: {value!r} is not a number or true/false") from None
+        if not isinstance(parsed, bool | int | float):
+            raise UserError(f"--set {item!r}: {value!r} is not a number or true/false")
+        out[name] = parsed
+    return out
+
+
+def parse_values(text: str, what: str) -> list[float]:
+    """``v``, ``a,b,c`` or ``start:stop:step`` (inclusive) to a list of floats."""
+    try:
+        if ":" in text:
+            parts = [float(p) for p in text.split(":")]
+            if len(parts) != 3 or parts[2] <= 0 or parts[1] < parts[0]:
+                raise ValueError
+            n = math.floor((parts[1] - parts[0]) / parts[2] + 1e-9) + 1
+            vals = [parts[0] + i * parts[2] for i in range(n)]
+        else:
+            vals = [float(p) for p in text.split(",") if p.strip()]
+    except ValueError:
+        raise UserError(
+            f"{what} {text!r}: expected a number, a list a,b,c or a range start:stop:step"
+        ) from None
+    if not vals or not all(math.isfinite(v) for v in vals):
+        raise UserError(f"{what} {text!r}: expected finite numbers")
+    return vals

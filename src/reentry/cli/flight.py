@@ -1,0 +1,88 @@
+"""Flight commands: ``simulate``, ``montecarlo``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from reentry.cli.common import UserError, load
+
+
+def register(sub) -> None:
+    """Add the commands of this module to the ``reentry`` subparsers."""
+    si = sub.add_parser("simulate", help="fly a case's mission: 3DoF entry with its guidance law")
+    si.add_argument("case", type=Path, help="case file with [vehicle] and [mission] tables")
+    si.add_argument("-o", "--output", type=Path, help="trajectory file (.nc netCDF or .csv)")
+    si.add_argument("--plots", type=Path, metavar="DIR", help="folder for the standard figures")
+    si.add_argument("--json", action="store_true", help="print the summary as JSON")
+
+    mc = sub.add_parser("montecarlo", help="dispersed entries of a case's mission, in lockstep")
+    mc.add_argument("case", type=Path, help="case file with [mission.dispersions]")
+    mc.add_argument("-n", type=int, default=1000, help="number of runs (default 1000)")
+    mc.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
+    mc.add_argument("--plot", type=Path, metavar="FILE.png", help="footprint figure")
+    mc.add_argument("--json", action="store_true", help="print the statistics as JSON")
+
+    si.set_defaults(func=_cmd_simulate)
+    mc.set_defaults(func=_cmd_montecarlo)
+
+
+def _cmd_simulate(args: argparse.Namespace) -> int:
+    from reentry.cases.flight import run_simulation
+
+    case = load(args.case)
+    tr = run_simulation(case, args.case.parent, str(args.case))
+    summary = tr.summary()
+    if args.output is not None:
+        suffix = args.output.suffix.lower()
+        if suffix not in (".nc", ".csv"):
+            raise UserError(f"-o {args.output}: expected a .nc or .csv file")
+        summary["output"] = str(tr.to_netcdf(args.output) if suffix == ".nc" else tr.to_csv(args.output))
+    if args.plots is not None:
+        from reentry.report.trajectory_plot import plot_trajectory
+
+        summary["plots"] = [str(p) for p in plot_trajectory(tr, args.plots, case.mission.name)]
+    if args.json:
+        print(json.dumps(summary, indent=2))
+        return 0
+    print(f"{case.mission.name}: stopped on {summary['stop_reason']} after {summary['flight_time_s']:.1f} s")
+    for k in (
+        "peak_load_factor_g",
+        "peak_dynamic_pressure_Pa",
+        "peak_heat_flux_W_m2",
+        "downrange_m",
+        "crossrange_m",
+        "final_altitude_m",
+        "final_speed_m_s",
+    ):
+        print(f"  {k}: {summary[k]:.6g}")
+    for k in ("output", "plots"):
+        if k in summary:
+            print(f"  {k}: {summary[k]}")
+    return 0
+
+
+def _cmd_montecarlo(args: argparse.Namespace) -> int:
+    from reentry.cases.flight import run_monte_carlo
+
+    if args.n < 1:
+        raise UserError("-n must be at least 1")
+    case = load(args.case)
+    res = run_monte_carlo(case, args.case.parent, args.n, args.seed, str(args.case))
+    stats = {"runs": args.n, "seed": args.seed, **res.statistics()}
+    if args.plot is not None:
+        from reentry.report.trajectory_plot import plot_footprint
+
+        stats["plot"] = str(
+            plot_footprint(res, args.plot, f"{case.mission.name}: {args.n} dispersed entries")
+        )
+    if args.json:
+        print(json.dumps(stats, indent=2))
+        return 0
+    for k, v in stats.items():
+        if isinstance(v, dict) and "mean" in v:
+            print(f"{k}: mean {v['mean']:.6g}, std {v['std']:.3g}, 1% {v['p01']:.6g}, 99% {v['p99']:.6g}")
+        else:
+            print(f"{k}: {v}")
+    return 0
