@@ -38,6 +38,9 @@ def trajectory():
         density=atm.density,
         mach=v / atm.speed_of_sound,
         alpha=np.full(N_T, 0.52),
+        temperature=atm.temperature,
+        pressure=atm.pressure,
+        speed_of_sound=atm.speed_of_sound,
     )
 
 

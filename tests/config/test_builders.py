@@ -3,9 +3,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from reentry.atmosphere import US76_ATMOSPHERE, ExponentialAtmosphere, PerturbedAtmosphere, from_spec
+from reentry.atmosphere import US76_ATMOSPHERE, ExponentialAtmosphere, PerturbedAtmosphere
+from reentry.cases.build import atmosphere as from_spec
+from reentry.cases.build import planet as planet_from_spec
 from reentry.config import parse_case
-from reentry.planet import from_spec as planet_from_spec
 
 
 def test_us76_and_exponential_specs():

@@ -8,11 +8,17 @@ import pytest
 from reentry.atmosphere import US76_ATMOSPHERE
 from reentry.constants import CP_AIR, G0, STEFAN_BOLTZMANN
 from reentry.corridor import corridor
-from reentry.corridor.boundaries import TemperatureLimit
+from reentry.corridor.boundaries import GLIDE, Boundary, TemperatureLimit
+from reentry.corridor.setup import conducted_along_boundary
+from reentry.thermal.design import TPSOptions, tps_stack
 from reentry.thermal.heating import stagnation_heat_flux
+from reentry.thermal.materials import material
 
 MU, RE = 3.986004418e14, 6_378_137.0
 V = np.linspace(2000.0, 7500.0, 50)
+
+LOAD_11 = Boundary("load_factor", 1.1, "g")
+STAG_1800 = Boundary("temperature", 1800.0, "K", "stagnation")
 
 
 def _coef(v):
@@ -28,13 +34,13 @@ def test_boundaries_match_closed_forms():
     s_m = 20.0 / 7000.0
     r = RE + 60e3
     rho_glide = 2 * (MU / r**2 - V**2 / r) / (0.5 * s_m * V**2)
-    assert c.drag["equilibrium glide"] == pytest.approx(0.5 * rho_glide * V**2 * 0.6 * s_m)
+    assert c.drag[GLIDE] == pytest.approx(0.5 * rho_glide * V**2 * 0.6 * s_m)
     # load factor: the aerodynamic acceleration is 1.1 g exactly
-    assert c.drag["1.1 g"] * np.hypot(0.5, 0.6) / 0.6 == pytest.approx(1.1 * G0)
+    assert c.drag[LOAD_11] * np.hypot(0.5, 0.6) / 0.6 == pytest.approx(1.1 * G0)
     rho_t = (STEFAN_BOLTZMANN * 0.9 * 1800.0**4 / stagnation_heat_flux(1.0, V, 0.35)) ** 2
-    assert c.drag["stagnation 1800 K"] == pytest.approx(0.5 * rho_t * V**2 * 0.6 * s_m)
+    assert c.drag[STAG_1800] == pytest.approx(0.5 * rho_t * V**2 * 0.6 * s_m)
     # altitudes: the atmosphere's density there is the boundary density
-    h = c.altitude["stagnation 1800 K"]
+    h = c.altitude[STAG_1800]
     ok = (h > 1e3) & (h < 150e3)
     assert US76_ATMOSPHERE(h[ok]).density == pytest.approx(rho_t[ok], rel=2e-3)
 
@@ -48,10 +54,10 @@ def test_eastward_glide_boundary_on_a_rotating_earth():
     west = corridor(V, 7000.0, 20.0, _coef, US76_ATMOSPHERE, MU, RE, heading=-np.pi / 2, **kw)
     g_east = glide_gravity(MU, RE + 60e3, V, 0.2, np.pi / 2, EARTH.rotation_rate)
     ok = g_east > 1e-6
-    assert east.drag["equilibrium glide"][ok] == pytest.approx(g_east[ok] * 0.6 / 0.5, rel=1e-12)
-    assert np.all(east.drag["equilibrium glide"] < west.drag["equilibrium glide"])
+    assert east.drag[GLIDE][ok] == pytest.approx(g_east[ok] * 0.6 / 0.5, rel=1e-12)
+    assert np.all(east.drag[GLIDE] < west.drag[GLIDE])
     # near orbital speed an eastward glide needs no lift at all: the boundary drops to zero drag
-    assert east.drag["equilibrium glide"][-1] < 1e-5
+    assert east.drag[GLIDE][-1] < 1e-5
     with pytest.raises(ValueError, match="rotation_rate"):
         corridor(V, 7000.0, 20.0, _coef, US76_ATMOSPHERE, MU, RE, rotation_rate=np.nan)
 
@@ -101,7 +107,7 @@ def test_boundaries_use_the_coefficients_at_their_own_altitude():
 
     c = corridor(V, 7000.0, 20.0, nominal, US76_ATMOSPHERE, MU, RE, 1.1, None, (), at)
     s_m = 20.0 / 7000.0
-    for name, target in (("equilibrium glide", None), ("1.1 g", 1.1 * G0)):
+    for name, target in ((GLIDE, None), (LOAD_11, 1.1 * G0)):
         h = c.altitude[name]
         rho = US76_ATMOSPHERE(h).density
         cl, cd = at(V, h)
@@ -112,7 +118,7 @@ def test_boundaries_use_the_coefficients_at_their_own_altitude():
         else:
             np.testing.assert_allclose(0.5 * rho * V**2 * s_m * np.hypot(cl, cd), target, rtol=5e-3)
     plain = corridor(V, 7000.0, 20.0, nominal, US76_ATMOSPHERE, MU, RE, 1.1)
-    h = plain.altitude["equilibrium glide"]
+    h = plain.altitude[GLIDE]
     lift = 0.5 * US76_ATMOSPHERE(h).density * V**2 * at(V, h)[0] * s_m
     assert np.abs(lift / (MU / (RE + h) ** 2 - V**2 / (RE + h)) - 1.0).max() > 0.02
 
@@ -126,7 +132,7 @@ def test_hot_wall_and_conducted_flux_raise_the_temperature_boundary():
         "stagnation", 1800.0, 0.9, lambda v: stagnation_heat_flux(1.0, v, 0.35), hot_wall=1.0
     )
     hot = corridor(V, 7000.0, 20.0, _coef, US76_ATMOSPHERE, MU, RE, None, None, (hot_lim,))
-    key = "stagnation 1800 K"
+    key = STAG_1800
     h0 = CP_AIR * US76_ATMOSPHERE(hot.altitude[key]).temperature + 0.5 * V**2
     factor = 1.0 - CP_AIR * 1800.0 / h0
     assert hot.drag[key] == pytest.approx(cold.drag[key] / factor**2, rel=2e-3)
@@ -151,16 +157,15 @@ def test_conducted_flux_along_the_boundary_is_the_step_response():
     """A wall held at T_max from the top of the speed grid: at constant drag a the time along the boundary
     is (V_max − V)/a and the conducted flux is the semi-infinite step response k ΔT / sqrt(π α t)
     (Carslaw & Jaeger §2.5) while the heat has not reached the back of a thick RCC layer; within 2 %."""
-    from reentry.cases.heating import conducted_along_boundary, tps_stack
-    from reentry.config.schema import ThermalSpec
-    from reentry.thermal.materials import material
-
-    spec = ThermalSpec(cells_per_layer=200, structure=False)
     rcc = material("RCC")
-    stack = tps_stack(spec, rcc, 0.2, material("aluminium_2024"))
+    options = TPSOptions(
+        rcc, material("HRSI"), material("aluminium_2024"), cells_per_layer=200, structure=False
+    )
+    stack = tps_stack(options, rcc, 0.2)
+    assert len(stack.layers) == 1
     v = np.linspace(5000.0, 7000.0, 41)
     a = 5.0
-    q = conducted_along_boundary(v, np.full_like(v, a), stack, 1800.0, spec)
+    q = conducted_along_boundary(v, np.full_like(v, a), stack, 1800.0, 300.0)
     t = (v[-1] - v) / a
     alpha = rcc.conductivity(300.0) / (rcc.density * rcc.specific_heat(300.0))
     ok = t > 20.0  # past the first steps of the march

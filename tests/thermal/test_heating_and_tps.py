@@ -8,6 +8,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from reentry.mass import tps_mass
 from reentry.thermal.conduction import Layer, Stack, radiative_equilibrium_temperature, solve_conduction
 from reentry.thermal.heating import (
     laminar_plate_heat_flux,
@@ -17,7 +18,7 @@ from reentry.thermal.heating import (
     turbulent_plate_heat_flux,
 )
 from reentry.thermal.materials import material, material_names
-from reentry.thermal.tps import CabinModel, bilinear_thickness, size_insulation, tps_mass
+from reentry.thermal.tps import CabinModel, bilinear_thickness, size_insulation
 
 
 @pytest.mark.parametrize(
@@ -75,6 +76,9 @@ def test_transition_length_falls_as_density_rises():
 
 def _trajectory(n=5, density=1e-4, speed=6000.0, altitude=65e3, mach=20.0, duration=100.0):
     """A constant flight condition held for ``duration`` [s] (6 km/s at 65 km by default)."""
+    from reentry.atmosphere import US76_ATMOSPHERE
+
+    air = US76_ATMOSPHERE(np.full(n, altitude))
     return SimpleNamespace(
         time=np.linspace(0, duration, n),
         density=np.full(n, density),
@@ -82,6 +86,9 @@ def _trajectory(n=5, density=1e-4, speed=6000.0, altitude=65e3, mach=20.0, durat
         altitude=np.full(n, altitude),
         mach=np.full(n, mach),
         alpha=np.zeros(n),
+        temperature=air.temperature,
+        pressure=air.pressure,
+        speed_of_sound=air.speed_of_sound,
     )
 
 

@@ -8,9 +8,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from reentry.cases.heating import run_heating, tps_thickness
+from reentry.cases.build import tps_options
+from reentry.cases.heating import run_heating
 from reentry.config import load_case
 from reentry.constants import STEFAN_BOLTZMANN
+from reentry.thermal.design import tps_thickness
 from reentry.thermal.materials import material
 
 CASE = Path(__file__).resolve().parents[2] / "examples" / "cases" / "heating_000_glider.toml"
@@ -24,7 +26,7 @@ def result():
 
 def test_radiative_equilibrium_wall_and_limits_000(result):
     _, h = result
-    v = h.values
+    v = h.summary()
     rcc = material("RCC")
     # T_w2 at the stagnation point is the radiative-equilibrium temperature of its peak flux (closed form)
     t_eq = (v["peak_stagnation_heat_flux_W_m2"] / (STEFAN_BOLTZMANN * rcc.emissivity)) ** 0.25
@@ -56,4 +58,5 @@ def test_bilinear_law_field_and_nose_thickness_design_variable_000(result):
     nose = np.isin(mesh.tags, spec.nose_tags)
     wind = np.ones(mesh.n_panels, bool)
     double = spec.model_copy(update={"nose_thickness_m": 2.0 * spec.nose_thickness_m})
-    assert np.allclose(tps_thickness(mesh, double, wind, nose), 2.0 * tps_thickness(mesh, spec, wind, nose))
+    one, two = tps_options(spec, str(CASE)), tps_options(double, str(CASE))
+    assert np.allclose(tps_thickness(mesh, two, wind, nose), 2.0 * tps_thickness(mesh, one, wind, nose))

@@ -38,7 +38,7 @@ def guided():
 def _band(c):
     """narrowest ratio of the stagnation boundary's drag to the glide drag at 5 km/s to the entry speed"""
     high = (c.speed > 5000.0) & (c.speed < c.speed[-1])
-    return (c.drag["stagnation 1800 K"] / c.lower_drag)[high].min()
+    return (c.drag[c.boundary("temperature", "stagnation")] / c.lower_drag)[high].min()
 
 
 def _with(case, **parts):
@@ -49,7 +49,7 @@ def test_corridor_shape_figs_3_to_5(guided):
     case, c, _ = guided
     # temperature bounds the band at high speed, the 1.1 g load at low speed (003 Figs. 3-4); at the
     # entry speed itself (no time yet to conduct heat) the lower-surface point binds
-    limiting = np.array(c.limiting)
+    limiting = np.array([b.label for b in c.limiting])
     assert np.all(limiting[(c.speed > 5500.0) & (c.speed < c.speed[-1])] == "stagnation 1800 K")
     assert np.all(limiting[c.speed < 4500.0] == "1.1 g")
     # "only just possible to meet the 1800 K temperature limit with the assumed nose radius of 0.35 m"
@@ -57,14 +57,14 @@ def test_corridor_shape_figs_3_to_5(guided):
     band = _band(c)
     assert band > 1.0 and band < 1.25  # open, by less than a quarter of the glide drag
     # "for a much smaller radius ... no available flight corridor"
-    small = run_corridor(_with(case, mission={"nose_radius_m": 0.2}), CASES)
+    small = run_corridor(_with(case, vehicle={"parameters": {"nose_radius_m": 0.2}}), CASES)
     assert _band(small) < 1.0 and not small.feasible.all()
     # lower wing loading widens it (003 Fig. 5 against Fig. 4: "significantly increased"; §3)
     assert _band(run_corridor(_with(case, vehicle={"mass_kg": 5000.0}), CASES)) > 1.3 * _band(c)
     assert run_corridor(_with(case, vehicle={"mass_kg": 3000.0}), CASES).feasible.all()
     # radiative equilibrium alone (no heat conducted into the 0.2 m RCC stack) is stricter: it closes
     radiative = run_corridor(_with(case, thermal={"corridor_conduction": False}), CASES)
-    key = "stagnation 1800 K"
+    key = c.boundary("temperature", "stagnation")
     assert np.all(c.drag[key] >= radiative.drag[key] * (1 - 1e-9))
     assert _band(radiative) < 1.0 < _band(c)
     # the eastward entry's Coriolis and centrifugal relief lowers the glide boundary: without it, closed
@@ -78,25 +78,27 @@ def test_guided_entry_temperatures_fig_9(guided):
     assert tr.stop_reason == "altitude floor"  # flown to landing
     # the conduction-coupled nose (003 Fig. 9a: within about 2 % of 1800 K) along the boundary after
     # the pull-out, and over the whole flight within a few percent
-    v = np.interp(h.stagnation_time, tr.time, tr.speed)
-    along = h.stagnation_surface_temperature[(v > 5000.0) & (v < 7000.0)]
+    v = np.interp(h.tps.time, tr.time, tr.speed)
+    along = h.tps.stagnation_temperature[(v > 5000.0) & (v < 7000.0)]
     assert np.all(np.abs(along / 1800.0 - 1.0) < 0.02)
-    assert h.values["peak_stagnation_temperature_K"] == pytest.approx(1800.0, rel=0.03)
+    assert h.summary()["peak_stagnation_temperature_K"] == pytest.approx(1800.0, rel=0.03)
     assert tr.load_factor.max() < 1.1 * 1.03  # 003: below 1.1 g apart from a ~3 % excursion
-    assert h.values["lower_surface_structure_max_K"] == pytest.approx(470.0, rel=0.10)
+    assert h.summary()["lower_surface_structure_max_K"] == pytest.approx(470.0, rel=0.10)
     # the Fig. 9(b, c) histories: the structure lags the surface and peaks later
-    assert h.lower_structure_temperature.max() == pytest.approx(h.values["lower_surface_structure_max_K"])
-    assert np.argmax(h.lower_structure_temperature) > np.argmax(h.lower_surface_temperature)
+    assert h.tps.lower_structure_temperature.max() == pytest.approx(
+        h.summary()["lower_surface_structure_max_K"]
+    )
+    assert np.argmax(h.tps.lower_structure_temperature) > np.argmax(h.tps.lower_surface_temperature)
     # 003: the reference point stays below its 1200 K limit, with a late rise from transition; ours keeps
     # below it while laminar (1147 K) and rises at transition too, but to 1567 K (x_T from the
     # transition point makes the turbulent form large just behind it; see the issue note)
-    laminar = h.lower_surface_temperature[v > 4000.0].max()
+    laminar = h.tps.lower_surface_temperature[v > 4000.0].max()
     assert laminar < 1200.0
-    assert h.lower_surface_temperature[v < 4000.0].max() > laminar
+    assert h.tps.lower_surface_temperature[v < 4000.0].max() > laminar
     # paper: about 4 °C, at landing; ours 2.6 K (same order; our cabin insulation and contents are
     # assumed values, 003's Table 2 is not in the text)
-    assert h.values["cabin_temperature_rise_K"] == pytest.approx(4.0, rel=0.5)
-    assert np.argmax(h.cabin_temperature) >= h.cabin_temperature.size - 2  # still rising at landing
+    assert h.summary()["cabin_temperature_rise_K"] == pytest.approx(4.0, rel=0.5)
+    assert np.argmax(h.tps.cabin_temperature) >= h.tps.cabin_temperature.size - 2  # still rising at landing
     # paper 2150 km; ours 2627 km at landing (+22 %)
     assert abs(tr.summary()["crossrange_m"]) == pytest.approx(2150e3, rel=0.25)
 
@@ -106,5 +108,5 @@ def test_lower_wing_loading_lowers_the_cabin_rise_fig_10(guided):
     # higher glide); 3000 kg against the 7000 kg baseline
     case, _, h = guided
     light = case.model_copy(update={"vehicle": case.vehicle.model_copy(update={"mass_kg": 3000.0})})
-    rise = run_heating(light, CASES).values["cabin_temperature_rise_K"]
-    assert 0.0 < rise < h.values["cabin_temperature_rise_K"]
+    rise = run_heating(light, CASES).summary()["cabin_temperature_rise_K"]
+    assert 0.0 < rise < h.summary()["cabin_temperature_rise_K"]

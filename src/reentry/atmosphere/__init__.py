@@ -7,7 +7,6 @@ from reentry.atmosphere.base import (
     TabulatedMultiplier,
     sutherland_viscosity,
 )
-from reentry.atmosphere.factory import from_spec
 from reentry.atmosphere.simple import ExponentialAtmosphere, TabulatedAtmosphere
 from reentry.atmosphere.us76 import US76, US76_ATMOSPHERE, SpeciesDensities, geopotential_height
 
@@ -21,7 +20,6 @@ __all__ = [
     "SpeciesDensities",
     "TabulatedAtmosphere",
     "TabulatedMultiplier",
-    "from_spec",
     "geopotential_height",
     "sutherland_viscosity",
 ]

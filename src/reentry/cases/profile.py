@@ -17,11 +17,17 @@ from pathlib import Path
 
 import numpy as np
 
-from reentry.atmosphere import US76, AtmosphereState, from_spec
+from reentry.aero import FlightConditions, inclination_coefficients
+from reentry.aero.regimes import MultiRegimeModel
+from reentry.atmosphere import US76, AtmosphereState
+from reentry.cases import build
+from reentry.cases.flight import case_vehicle
 from reentry.config import CaseFile
-from reentry.planet import from_spec as planet_from_spec
+from reentry.geometry import write_mesh
 from reentry.planet import gravity_spherical
+from reentry.report.aero_plot import plot_coefficients
 from reentry.report.atmosphere import plot_profile
+from reentry.report.mesh_plot import plot_mesh
 
 FREE_MOLECULAR_KN = 10.0
 CONTINUUM_KN = 0.01
@@ -78,8 +84,8 @@ def run_profile(
     """Run the job and write ``atmosphere_profile.csv``, ``atmosphere_profile.png`` and ``summary.json``."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    atm = from_spec(case.atmosphere, base_dir)
-    planet, gravity_model = planet_from_spec(case.planet)
+    atm = build.atmosphere(case.atmosphere, base_dir)
+    planet, gravity_model = build.planet(case.planet)
     lo, hi = atm.altitude_range
     z = np.arange(max(lo, 0.0), hi + 0.5 * step_m, step_m)
     z = z[z <= hi]
@@ -124,10 +130,8 @@ def run_profile(
     vehicle_files: tuple[Path, ...] = ()
     vehicle_summary = None
     if case.vehicle is not None:
-        from reentry.geometry import vehicle_mesh, write_mesh
-        from reentry.report.mesh_plot import plot_mesh
-
-        mesh = vehicle_mesh(case.vehicle, "<case>")
+        _, vehicle = case_vehicle(case, base_dir, "<case>")
+        mesh = vehicle.mesh
         vehicle_summary = mesh.summary()
         z = mesh.centroids[:, 0]
         vehicle_files = (
@@ -156,13 +160,9 @@ def run_profile(
 
 def _aero_sweep(case: CaseFile, mesh, atm, out: Path) -> tuple[Path, ...]:
     """Coefficients against α at the entry Mach number with the vehicle's methods: CSV and PNG."""
-    from reentry.aero import FlightConditions, inclination_coefficients
-    from reentry.aero.model import models_from_spec
-    from reentry.report.aero_plot import plot_coefficients
-
     e = case.mission.entry
     mach = e.speed_m_s / float(atm(e.altitude_m).speed_of_sound)
-    model, _ = models_from_spec(case.vehicle.aero)
+    model, _ = build.pressure_models(case.vehicle.aero)
     alpha_deg = np.arange(-5.0, 55.0, 5.0)
     c = inclination_coefficients(mesh, FlightConditions.grid(mach, np.radians(alpha_deg)), model)
     path = _write_records(out / "aero_entry.csv", c.records())
@@ -178,17 +178,12 @@ def _aero_sweep(case: CaseFile, mesh, atm, out: Path) -> tuple[Path, ...]:
 def _mach_sweep(case: CaseFile, mesh, out: Path) -> tuple[Path, ...]:
     """One multi-regime model from landing to entry speed (panel method, transonic blend, the vehicle's
     inclination methods) at 000's waypoint angles of attack: ``aero_all_mach.csv`` and ``.png``."""
-    from reentry.aero import FlightConditions
-    from reentry.aero.model import models_from_spec, regime_options_from_spec
-    from reentry.aero.regimes import MultiRegimeModel
-    from reentry.report.aero_plot import plot_coefficients
-
-    model, _ = models_from_spec(case.vehicle.aero)
+    model, _ = build.pressure_models(case.vehicle.aero)
     mach = np.array(
         [0.2, 0.3, 0.5, 0.7, 0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.5, 2, 3, 5, 8, 12, 18, 25]
     )
     alpha_deg = (10.0, 40.0)
-    regimes = regime_options_from_spec(case.vehicle.aero)
+    regimes = build.regime_options(case.vehicle.aero)
     c = MultiRegimeModel(mesh, model, None, regimes).coefficients(
         FlightConditions.grid(mach, np.radians(alpha_deg), 0.0, 0.0)
     )

@@ -1,8 +1,8 @@
 """Case files (TOML) parsed into validated, immutable objects.
 
 The core never parses files: the CLI and the study runners call :func:`load_case`, which validates a
-file once and returns a :class:`CaseFile`; builders in higher layers (``reentry.atmosphere.from_spec``,
-``reentry.planet.from_spec``) turn its parts into physics objects.
+file once and returns a :class:`CaseFile`; the builders of the job layer (:mod:`reentry.cases.build`)
+turn its parts into physics objects.
 """
 
 from reentry.config.errors import CaseFileError

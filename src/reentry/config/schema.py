@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass
 from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+from reentry.trajectory.state import EntryState
 
 #: Vehicle families known to reentry (the five seed families and the geometric primitives).
 FAMILIES = (
@@ -75,22 +76,6 @@ class PlanetSpec(_Model):
     name: Literal["earth"] = Field("earth", description="planet (earth)")
     gravity: Literal["point_mass", "j2"] = Field("j2", description="gravity model: point_mass or j2")
     rotation: bool = Field(True, description="include the planet's rotation (true/false)")
-
-
-@dataclass(frozen=True)
-class EntryState:
-    """Initial state at the entry interface, SI units and radians.
-
-    altitude [m], speed [m/s] (planet-relative), flight_path_angle [rad], heading [rad] from north
-    clockwise, latitude [rad] (geocentric), longitude [rad].
-    """
-
-    altitude: float
-    speed: float
-    flight_path_angle: float
-    heading: float
-    latitude: float
-    longitude: float
 
 
 class EntrySpec(_Model):
@@ -214,8 +199,8 @@ class DispersionSpec(_Model):
 
 
 class MissionSpec(_Model):
-    """``[mission]``: a named flight with its entry state, guidance, stop conditions, integration,
-    dispersions, and the nose radius for stagnation heating (Sutton–Graves)."""
+    """``[mission]``: a named flight with its entry state, guidance, stop conditions, integration and
+    dispersions (the nose radius for heating is the vehicle's)."""
 
     name: str = Field(min_length=1, description="mission name")
     description: str = Field("", description="free text")
@@ -224,7 +209,16 @@ class MissionSpec(_Model):
     stop: StopSpec = StopSpec()
     integration: IntegrationSpec = IntegrationSpec()
     dispersions: DispersionSpec = DispersionSpec()
-    nose_radius_m: float | None = Field(None, gt=0.0, description="nose radius for stagnation heating [m]")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _nose_radius_is_the_vehicles(cls, data):
+        if isinstance(data, dict) and "nose_radius_m" in data:
+            raise ValueError(
+                "nose_radius_m is no longer a mission key: the nose radius is the vehicle's — set "
+                "[vehicle.parameters] nose_radius_m (a family with one) or [vehicle] nose_radius_m"
+            )
+        return data
 
 
 COMPRESSION_METHODS = ("newtonian", "modified_newtonian", "tangent_wedge", "tangent_cone", "van_dyke")
@@ -315,6 +309,11 @@ class VehicleSpec(_Model):
     )
     mass_kg: Positive | None = Field(None, description="vehicle mass [kg], > 0")
     reference_area_m2: Positive | None = Field(None, description="reference area [m^2], > 0")
+    nose_radius_m: Positive | None = Field(
+        None,
+        description="nose radius [m] of a vehicle whose geometry reports none (aerodynamic table, a family "
+        "without a nose_radius_m parameter); a family's own is set in [vehicle.parameters]",
+    )
     reference_length_m: Positive | None = Field(None, description="reference length [m], > 0")
     moment_reference_m: tuple[float, float, float] | None = Field(
         None, description="moment reference point [x, y, z] [m]"
@@ -510,9 +509,10 @@ class ThermalSpec(_Model):
         description="outer wall: energy balance coupled to conduction (003 eq. 4.1) or radiative-equilibrium "
         "temperature imposed on the conduction (000 §3.5)",
     )
-    stagnation_correlation: Literal["003", "sutton_graves", "fay_riddell"] = Field(
-        "003",
-        description="stagnation-point heating: 003 eq. 4.3 (C = 1.83e-4), Sutton–Graves (1.7415e-4) or "
+    stagnation_correlation: Literal["tauber", "sutton_graves", "fay_riddell", "003"] = Field(
+        "tauber",
+        description="stagnation-point heating: Tauber's form of 003 eq. 4.3 (C = 1.83e-4; '003' is accepted "
+        "for it), Sutton–Graves (1.7415e-4) or "
         "Fay–Riddell with an equilibrium-air edge (heating job; the corridor keeps 003 eq. 4.3)",
     )
     turbulent_origin: Literal["transition", "virtual"] = Field(

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -33,6 +34,36 @@ from reentry.constants import CP_AIR, G0, STEFAN_BOLTZMANN
 from reentry.planet import glide_gravity
 
 FloatArray = NDArray[np.float64]
+
+BoundaryKind = Literal["glide", "load_factor", "dynamic_pressure", "temperature"]
+
+
+@dataclass(frozen=True)
+class Boundary:
+    """A corridor boundary: its kind, its limit in ``unit`` (SI; the load factor in g) and, for a
+    temperature limit, the point it belongs to (``name``: "stagnation", "lower surface"…)."""
+
+    kind: BoundaryKind
+    limit: float = 0.0
+    unit: str = ""
+    name: str = ""
+
+    @property
+    def label(self) -> str:
+        """How a report names it: "equilibrium glide", "1.1 g", "q 30 kPa", "stagnation 1800 K"."""
+        if self.kind == "glide":
+            return "equilibrium glide"
+        if self.kind == "load_factor":
+            return f"{self.limit:g} g"
+        if self.kind == "dynamic_pressure":
+            return f"q {self.limit / 1e3:g} kPa"
+        return f"{self.name} {self.limit:g} K"
+
+    def __str__(self) -> str:
+        return self.label
+
+
+GLIDE = Boundary("glide")
 
 
 @dataclass(frozen=True)
@@ -50,19 +81,30 @@ class TemperatureLimit:
     """heat flux conducted into the wall held at the limit [W/m²] against speed: added to what the wall
     re-radiates (003 §3: the boundary from the surface balance of §4, not radiative equilibrium)."""
 
+    @property
+    def boundary(self) -> Boundary:
+        return Boundary("temperature", self.max_temperature, "K", self.name)
+
 
 @dataclass(frozen=True)
 class Corridor:
-    """Boundaries on a speed grid: altitude [m] and drag acceleration [m/s²] per boundary name; the
-    feasible band and where it is empty."""
+    """Boundaries on a speed grid: altitude [m] and drag acceleration [m/s²] per :class:`Boundary`; the
+    feasible band, where it is empty, and which limit binds at each speed."""
 
     speed: FloatArray
-    altitude: dict[str, FloatArray]
-    drag: dict[str, FloatArray]
+    altitude: dict[Boundary, FloatArray]
+    drag: dict[Boundary, FloatArray]
     lower_drag: FloatArray
     upper_drag: FloatArray
     feasible: NDArray[np.bool_]
-    limiting: list[str] = field(default_factory=list)
+    limiting: list[Boundary] = field(default_factory=list)
+
+    def boundary(self, kind: BoundaryKind, name: str = "") -> Boundary:
+        """The boundary of this kind (and point name, for temperature limits)."""
+        for b in self.drag:
+            if b.kind == kind and (not name or b.name == name):
+                return b
+        raise KeyError(f"the corridor has no {kind} boundary {name!r}".replace(" ''", ""))
 
     def reference_drag(self, fraction: float = 0.8, closed: str = "nan") -> FloatArray:
         """A drag profile ``fraction`` of the way from the equilibrium-glide drag to the nearest limit,
@@ -125,19 +167,19 @@ def corridor(
     s_m = reference_area / mass
 
     def densities(cl, cd, alt):
-        r = radius + alt["equilibrium glide"]
-        out: dict[str, FloatArray] = {}
+        r = radius + alt[GLIDE]
+        out: dict[Boundary, FloatArray] = {}
         # where g_eff ≤ 0 a level flight needs no lift (the eastward entry near orbital speed): the
         # boundary goes to the top of the atmosphere table with a vanishing drag (floor 1e-6 m/s²)
         g_eff = np.maximum(glide_gravity(mu, r, v, latitude, heading, rotation_rate), 1e-6)
-        out["equilibrium glide"] = 2.0 * g_eff / (np.maximum(cl["equilibrium glide"], 1e-9) * s_m * v**2)
+        out[GLIDE] = 2.0 * g_eff / (np.maximum(cl[GLIDE], 1e-9) * s_m * v**2)
         if max_load_factor is not None:
-            k = f"{max_load_factor:g} g"
+            k = Boundary("load_factor", max_load_factor, "g")
             out[k] = 2.0 * max_load_factor * G0 / (s_m * v**2 * np.hypot(cl[k], cd[k]))
         if max_dynamic_pressure is not None:
-            out[f"q {max_dynamic_pressure / 1e3:g} kPa"] = 2.0 * max_dynamic_pressure / v**2
+            out[Boundary("dynamic_pressure", max_dynamic_pressure, "Pa")] = 2.0 * max_dynamic_pressure / v**2
         for lim in temperature_limits:
-            key = f"{lim.name} {lim.max_temperature:g} K"
+            key = lim.boundary
             q_max = STEFAN_BOLTZMANN * lim.emissivity * lim.max_temperature**4
             if lim.conducted is not None:
                 q_max = q_max + np.maximum(lim.conducted(v), 0.0)
@@ -147,12 +189,12 @@ def corridor(
             out[key] = np.where(factor > 0.0, (q_max / c) ** (1.0 / lim.exponent), np.inf)
         return out
 
-    names = ["equilibrium glide"]
+    names = [GLIDE]
     if max_load_factor is not None:
-        names.append(f"{max_load_factor:g} g")
+        names.append(Boundary("load_factor", max_load_factor, "g"))
     if max_dynamic_pressure is not None:
-        names.append(f"q {max_dynamic_pressure / 1e3:g} kPa")
-    names += [f"{lim.name} {lim.max_temperature:g} K" for lim in temperature_limits]
+        names.append(Boundary("dynamic_pressure", max_dynamic_pressure, "Pa"))
+    names += [lim.boundary for lim in temperature_limits]
     cl = dict.fromkeys(names, cl0)
     cd = dict.fromkeys(names, cd0)
     alt = dict.fromkeys(names, np.full_like(v, 60e3))
@@ -169,8 +211,13 @@ def corridor(
             rho = densities(cl, cd, alt)
             alt = {k: _altitude_of_density(x, atmosphere) for k, x in rho.items()}
     drag = {k: 0.5 * x * v**2 * cd[k] * s_m for k, x in rho.items()}
-    lower = drag["equilibrium glide"]
-    limits = [k for k in drag if k != "equilibrium glide"]
+    return _band(v, alt, drag)
+
+
+def _band(v: FloatArray, alt: dict[Boundary, FloatArray], drag: dict[Boundary, FloatArray]) -> Corridor:
+    """The feasible band between the glide drag and the smallest limit drag, and the limit that binds."""
+    lower = drag[GLIDE]
+    limits = [k for k in drag if k != GLIDE]
     if limits:
         stacked = np.stack([drag[k] for k in limits])
         upper = stacked.min(axis=0)

@@ -14,7 +14,6 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reentry import constants as c
-from reentry.config.schema import PlanetSpec
 
 FloatArray = NDArray[np.float64]
 GravityModel = Literal["point_mass", "j2"]
@@ -132,9 +131,3 @@ def gravity_ecef(planet: Planet, position: ArrayLike, model: GravityModel = "j2"
     k = -1.5 * planet.j2 * planet.mu * planet.radius**2 / (r2 * r2 * r)
     factor = np.concatenate([1.0 - 5.0 * z2, 1.0 - 5.0 * z2, 3.0 - 5.0 * z2], axis=-1)
     return g + k * p * factor
-
-
-def from_spec(spec: PlanetSpec) -> tuple[Planet, GravityModel]:
-    """The planet and gravity model a case file asks for (rotation switched off if asked)."""
-    planet = EARTH if spec.rotation else EARTH.non_rotating()
-    return planet, spec.gravity

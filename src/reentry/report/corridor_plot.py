@@ -2,18 +2,18 @@
 
 from __future__ import annotations
 
+import matplotlib
 
-def plot_corridor(c, path, title: str = "", fraction: float = 0.8):
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+from reentry.corridor.boundaries import ALTITUDE_TOP, Corridor
+from reentry.report.aero_plot import _save
+
+
+def plot_corridor(c: Corridor, path, title: str = "", fraction: float = 0.8):
     """Altitude–speed and drag–speed boundaries side by side (003 Figs. 3–4)."""
-    import matplotlib
-    import numpy as np
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from reentry.corridor.boundaries import ALTITUDE_TOP
-    from reentry.report.aero_plot import _save
-
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(13, 5))
     v = c.speed / 1e3
     shown = []
@@ -22,8 +22,8 @@ def plot_corridor(c, path, title: str = "", fraction: float = 0.8):
         # needs no lift) does not bind there: leave it out
         top = c.altitude[k] >= ALTITUDE_TOP
         binding = np.isfinite(c.drag[k]) & (c.altitude[k] > 0.0) & ~top
-        a1.plot(v, np.where(binding, c.altitude[k] / 1e3, np.nan), label=k)
-        a2.plot(v, np.where(binding, c.drag[k], np.nan), label=k)
+        a1.plot(v, np.where(binding, c.altitude[k] / 1e3, np.nan), label=k.label)
+        a2.plot(v, np.where(binding, c.drag[k], np.nan), label=k.label)
         shown.append(c.drag[k][binding])
     ref = c.reference_drag(fraction)
     a2.plot(v, ref, "k--", label=f"reference ({fraction:g} of the band)")

@@ -131,6 +131,75 @@ def _lookup(temps, vals, count, j, x):
     return vals[j, i - 1] + w * (vals[j, i] - vals[j, i - 1])
 
 
+@njit(cache=True)
+def _properties(j, temp, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, interface, inner_mode, h_in, k, rc, g):
+    """Cell conductivities k, volumetric heat capacities ρc, conductances g between cells (into ``k``,
+    ``rc``, ``g``) at the cells' temperatures; returns the inner face's conductance."""
+    n = temp.shape[0]
+    for i in range(n):
+        lay = layer_of[i]
+        k[i] = _lookup(kt, kv, kn, lay, temp[i])
+        rc[i] = dens[lay] * _lookup(ct, cv, cn, lay, temp[i])
+    for i in range(n - 1):
+        g[i] = 1.0 / (0.5 * dx[j, i] / k[i] + 0.5 * dx[j, i + 1] / k[i + 1] + interface[i])
+    if inner_mode == 1:
+        return 2.0 * k[n - 1] / dx[j, n - 1]
+    if inner_mode == 2:
+        return 1.0 / (0.5 * dx[j, n - 1] / k[n - 1] + 1.0 / max(h_in, 1e-300))
+    return 0.0
+
+
+@njit(cache=True)
+def _eliminate(j, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta):
+    """θ-scheme matrix (θ = 1 backward Euler, θ = 1/2 Crank–Nicolson) eliminated from the inner face
+    outwards: new[i] = alpha[i] + beta[i] new[i-1], so the surface cell is a scalar equation and the Newton
+    iterations on σεT⁴ cost O(1) each. Returns the surface cell's diagonal after elimination."""
+    n = cap.shape[0]
+    for i in range(n):
+        cap[i] = rc[i] * dx[j, i] / dt
+        b[i] = cap[i]
+        a[i] = 0.0
+        c[i] = 0.0
+        if i > 0:
+            a[i] = -theta * g[i - 1]
+            b[i] += theta * g[i - 1]
+        if i < n - 1:
+            c[i] = -theta * g[i]
+            b[i] += theta * g[i]
+    b[n - 1] += theta * g_in
+    inv_m[n - 1] = 1.0 / b[n - 1]
+    beta[n - 1] = -a[n - 1] * inv_m[n - 1]
+    for i in range(n - 2, 0, -1):
+        inv_m[i] = 1.0 / (b[i] + c[i] * beta[i + 1])
+        beta[i] = -a[i] * inv_m[i]
+    return b[0] + c[0] * beta[1] if n > 1 else b[0]
+
+
+@njit(cache=True)
+def _surface_node(r_surf, b_surf, g_s, theta, q, s_w, t_star, flux_bc, sig_eps, t_amb, bound, iterations):
+    """The surface cell's new temperature and the surface temperature (wall held at ``q`` when
+    ``flux_bc`` is false; else heating q − s T_s, exactly linear, and re-radiation linearized about the
+    last iterate: g_s (T_s − T_0) = lin − rad T_s with rad = 4σεT*³ + s)."""
+    if not flux_bc:
+        return (r_surf + theta * g_s * t_star) / (b_surf + theta * g_s), t_star
+    if sig_eps == 0.0 and s_w == 0.0:
+        new0 = (r_surf + theta * q) / b_surf
+        return new0, new0 + q / g_s
+    for _it in range(iterations):
+        rad = 4.0 * sig_eps * t_star**3 + s_w
+        lin = q + 3.0 * sig_eps * t_star**4 + sig_eps * t_amb**4
+        new0 = (r_surf + theta * g_s * lin / (g_s + rad)) / (b_surf + theta * g_s * rad / (g_s + rad))
+        nxt = min((lin + g_s * new0) / (g_s + rad), bound)
+        done = abs(nxt - t_star) <= 1e-10 * nxt
+        t_star = nxt
+        if done:
+            break
+    # the cell consistent with the final surface temperature
+    rad = 4.0 * sig_eps * t_star**3 + s_w
+    lin = q + 3.0 * sig_eps * t_star**4 + sig_eps * t_amb**4
+    return (r_surf + theta * g_s * lin / (g_s + rad)) / (b_surf + theta * g_s * rad / (g_s + rad)), t_star
+
+
 @njit(cache=True, parallel=True)
 def _march(t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, interface, inner_mode, t_in,
            h_in, sig_eps, t_amb, iterations, t0, theta, constant):  # fmt: skip
@@ -143,16 +212,11 @@ def _march(t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, in
     e_in = np.zeros(p)
     for j in prange(p):
         temp = np.full(n, t0[j])
-        k = np.empty(n)
-        rc = np.empty(n)
+        work = np.empty((11, n))  # k, ρc, the tridiagonal a b c, rhs, elimination α β, new T, capacity, 1/m
+        k, rc, a, b, c, r, alpha, beta, new, cap, inv_m = (
+            work[0], work[1], work[2], work[3], work[4], work[5], work[6], work[7], work[8], work[9], work[10]
+        )  # fmt: skip
         g = np.empty(max(n - 1, 1))
-        a = np.empty(n)
-        b = np.empty(n)
-        c = np.empty(n)
-        r = np.empty(n)
-        alpha = np.empty(n)
-        beta = np.empty(n)
-        new = np.empty(n)
         t_s = temp[0] if flux_bc else bc[j, 0]
         ts[j, 0] = t_s
         tb[j, 0] = temp[n - 1]
@@ -160,11 +224,8 @@ def _march(t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, in
         # the net of heating (less the hot-wall term s T) and re-radiation at the initial temperature
         flux_old = bc[j, 0] - slope[j, 0] * temp[0] - sig_eps * (temp[0] ** 4 - t_amb**4)
         if not flux_bc:
-            lay0 = layer_of[0]
-            flux_old = 2.0 * _lookup(kt, kv, kn, lay0, temp[0]) / dx[j, 0] * (t_s - temp[0])
+            flux_old = 2.0 * _lookup(kt, kv, kn, layer_of[0], temp[0]) / dx[j, 0] * (t_s - temp[0])
         qs[j, 0] = flux_old
-        cap = np.empty(n)
-        inv_m = np.empty(n)
         last_dt = -1.0
         g_in = 0.0
         b_surf = 0.0
@@ -174,37 +235,26 @@ def _march(t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, in
             # and the conductances are those of the last step: only the right-hand side changes
             if not constant or abs(dt - last_dt) > 1e-12 * dt:  # linspace steps differ in the last bits
                 if not constant or last_dt < 0.0:
-                    for i in range(n):
-                        lay = layer_of[i]
-                        k[i] = _lookup(kt, kv, kn, lay, temp[i])
-                        rc[i] = dens[lay] * _lookup(ct, cv, cn, lay, temp[i])
-                    for i in range(n - 1):
-                        g[i] = 1.0 / (0.5 * dx[j, i] / k[i] + 0.5 * dx[j, i + 1] / k[i + 1] + interface[i])
-                    if inner_mode == 1:
-                        g_in = 2.0 * k[n - 1] / dx[j, n - 1]
-                    elif inner_mode == 2:
-                        g_in = 1.0 / (0.5 * dx[j, n - 1] / k[n - 1] + 1.0 / max(h_in, 1e-300))
-                # θ-scheme: θ = 1 backward Euler, θ = 1/2 Crank–Nicolson
-                for i in range(n):
-                    cap[i] = rc[i] * dx[j, i] / dt
-                    b[i] = cap[i]
-                    a[i] = 0.0
-                    c[i] = 0.0
-                    if i > 0:
-                        a[i] = -theta * g[i - 1]
-                        b[i] += theta * g[i - 1]
-                    if i < n - 1:
-                        c[i] = -theta * g[i]
-                        b[i] += theta * g[i]
-                b[n - 1] += theta * g_in
-                # eliminate from the inner face outwards: new[i] = alpha[i] + beta[i] new[i-1], so the
-                # surface cell is a scalar equation and the Newton iterations on σεT⁴ cost O(1) each
-                inv_m[n - 1] = 1.0 / b[n - 1]
-                beta[n - 1] = -a[n - 1] * inv_m[n - 1]
-                for i in range(n - 2, 0, -1):
-                    inv_m[i] = 1.0 / (b[i] + c[i] * beta[i + 1])
-                    beta[i] = -a[i] * inv_m[i]
-                b_surf = b[0] + c[0] * beta[1] if n > 1 else b[0]
+                    g_in = _properties(
+                        j,
+                        temp,
+                        dx,
+                        layer_of,
+                        dens,
+                        kt,
+                        kv,
+                        kn,
+                        ct,
+                        cv,
+                        cn,
+                        interface,
+                        inner_mode,
+                        h_in,
+                        k,
+                        rc,
+                        g,
+                    )
+                b_surf = _eliminate(j, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta)
                 last_dt = dt
             # right-hand side: stored heat and the explicit part of the fluxes between cells
             for i in range(n):
@@ -218,57 +268,30 @@ def _march(t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, in
             r[0] += (1.0 - theta) * flux_old
             g_s = 2.0 * k[0] / dx[j, 0]
             q = bc[j, step]
-            s_w = slope[j, step]
-            t_star = q if not flux_bc else t_s
             # the surface can be no hotter than the larger of the radiative-equilibrium temperature and
             # the hottest cell: a bound that keeps the first Newton steps from overshooting
-            hottest = temp.max()
             t_eq = ((q + sig_eps * t_amb**4) / sig_eps) ** 0.25 if sig_eps > 0.0 else np.inf
-            bound = max(t_eq, hottest)
+            bound = max(t_eq, temp.max())
             alpha[n - 1] = r[n - 1] * inv_m[n - 1]
             for i in range(n - 2, 0, -1):
                 alpha[i] = (r[i] - c[i] * alpha[i + 1]) * inv_m[i]
             r_surf = r[0] - c[0] * alpha[1] if n > 1 else r[0]
-            if not flux_bc:
-                new0 = (r_surf + theta * g_s * t_star) / (b_surf + theta * g_s)
-            elif sig_eps == 0.0 and s_w == 0.0:
-                new0 = (r_surf + theta * q) / b_surf
-                t_star = new0 + q / g_s
-            else:
-                # heating q − s T_s (exactly linear) and re-radiation linearized about the last iterate:
-                # g_s (T_s − T_0) = lin − rad T_s with rad = 4σεT*³ + s
-                new0 = t_star
-                for _it in range(iterations):
-                    rad = 4.0 * sig_eps * t_star**3 + s_w
-                    lin = q + 3.0 * sig_eps * t_star**4 + sig_eps * t_amb**4
-                    new0 = (r_surf + theta * g_s * lin / (g_s + rad)) / (
-                        b_surf + theta * g_s * rad / (g_s + rad)
-                    )
-                    nxt = min((lin + g_s * new0) / (g_s + rad), bound)
-                    done = abs(nxt - t_star) <= 1e-10 * nxt
-                    t_star = nxt
-                    if done:
-                        break
-                # the cell consistent with the final surface temperature
-                rad = 4.0 * sig_eps * t_star**3 + s_w
-                lin = q + 3.0 * sig_eps * t_star**4 + sig_eps * t_amb**4
-                new0 = (r_surf + theta * g_s * lin / (g_s + rad)) / (b_surf + theta * g_s * rad / (g_s + rad))
-            new[0] = new0
+            new[0], t_s = _surface_node(
+                r_surf, b_surf, g_s, theta, q, slope[j, step], t_s if flux_bc else q, flux_bc, sig_eps, t_amb,
+                bound, iterations,
+            )  # fmt: skip
             for i in range(1, n):
                 new[i] = alpha[i] + beta[i] * new[i - 1]
-            flux = g_s * (t_star - new[0])
+            flux = g_s * (t_s - new[0])
             inner_new = g_in * (new[n - 1] - t_in)
             inner_old = g_in * (old_back - t_in)
             e_in[j] += (theta * (flux - inner_new) + (1.0 - theta) * (flux_old - inner_old)) * dt
             flux_old = flux
-            for i in range(n):
-                temp[i] = new[i]
-            t_s = t_star
+            temp[:] = new
             ts[j, step] = t_s
             tb[j, step] = temp[n - 1]
             qs[j, step] = flux
-        for i in range(n):
-            final[j, i] = temp[i]
+        final[j, :] = temp
     return ts.T.copy(), tb.T.copy(), qs.T.copy(), final, e_in
 
 
@@ -281,6 +304,22 @@ def _props(stack: Stack, layer_of_cell, temp):
         k[:, sel] = m.conductivity(temp[:, sel])
         rc[:, sel] = m.density * m.specific_heat(temp[:, sel])
     return k, rc
+
+
+def _hot_wall_slope(hot_wall_slope, flux_given: bool, bc: FloatArray, n_t: int) -> FloatArray:
+    """The hot-wall slope broadcast to the boundary history's shape (zeros when not given)."""
+    if hot_wall_slope is None:
+        return np.zeros_like(bc)
+    if not flux_given:
+        raise ValueError("hot_wall_slope needs surface_heat_flux")
+    slope = np.asarray(hot_wall_slope, float)
+    slope = slope[:, None] if slope.ndim == 1 else slope
+    if slope.shape[0] != n_t or slope.shape[1] not in (1, bc.shape[1]):
+        raise ValueError(f"hot_wall_slope must have the shape of the heat flux {bc.shape}, got {slope.shape}")
+    slope = np.broadcast_to(slope, bc.shape)
+    if not np.all(np.isfinite(slope)) or np.any(slope < 0):
+        raise ValueError("hot_wall_slope must be finite and non-negative [W/(m² K)]")
+    return slope
 
 
 def solve_conduction(
@@ -323,20 +362,7 @@ def solve_conduction(
     if inner not in ("adiabatic", "sink", "convective"):
         raise ValueError(f"inner boundary must be adiabatic, sink or convective, got {inner!r}")
     p = bc.shape[1]
-    if hot_wall_slope is None:
-        slope = np.zeros_like(bc)
-    else:
-        if surface_heat_flux is None:
-            raise ValueError("hot_wall_slope needs surface_heat_flux")
-        slope = np.asarray(hot_wall_slope, float)
-        slope = slope[:, None] if slope.ndim == 1 else slope
-        if slope.shape[0] != t.size or slope.shape[1] not in (1, bc.shape[1]):
-            raise ValueError(
-                f"hot_wall_slope must have the shape of the heat flux {bc.shape}, got {slope.shape}"
-            )
-        slope = np.broadcast_to(slope, bc.shape)
-        if not np.all(np.isfinite(slope)) or np.any(slope < 0):
-            raise ValueError("hot_wall_slope must be finite and non-negative [W/(m² K)]")
+    slope = _hot_wall_slope(hot_wall_slope, surface_heat_flux is not None, bc, t.size)
     dx, layer_of = _cells(stack, p)
     n = dx.shape[1]
     t0 = np.ascontiguousarray(np.broadcast_to(np.asarray(initial_temperature, float), (p,)))

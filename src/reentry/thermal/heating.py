@@ -24,12 +24,13 @@ from numba import njit, prange, vectorize
 from numpy.typing import ArrayLike, NDArray
 
 from reentry.aero import gas
+from reentry.aero.coefficients import FlightConditions
 from reentry.atmosphere.base import sutherland_viscosity
-from reentry.constants import CP_AIR, STEFAN_BOLTZMANN
+from reentry.constants import AIR_GAS_CONSTANT, CP_AIR, STEFAN_BOLTZMANN
+from reentry.errors import MeshError, ParameterError
 from reentry.thermal.stagnation import SUTTON_GRAVES_EARTH, fay_riddell
 
 FloatArray = NDArray[np.float64]
-R_AIR = 287.053
 
 
 def enthalpy_ratio(wall_temperature: ArrayLike, temperature: ArrayLike, speed: ArrayLike) -> FloatArray:
@@ -42,7 +43,7 @@ def enthalpy_ratio(wall_temperature: ArrayLike, temperature: ArrayLike, speed: A
 
 
 def stagnation_heat_flux(density, speed, nose_radius, hw_h0=0.0) -> FloatArray:
-    """003 eq. (4.3) [W/m²]."""
+    """Tauber's stagnation-point form as 003 eq. (4.3) writes it, C = 1.83e-4 R_n^-1/2 [W/m²]."""
     return 1.83e-4 / np.sqrt(nose_radius) * (1.0 - hw_h0) * np.sqrt(density) * np.asarray(speed) ** 3
 
 
@@ -91,7 +92,7 @@ def transition_length(density, speed, temperature, angle, reynolds=1.0e6, gamma=
     inclination (normal shock where it detaches), as 003 §4 does [m]."""
     t = np.asarray(temperature, float)
     v = np.asarray(speed, float)
-    a = np.sqrt(gamma * R_AIR * t)
+    a = np.sqrt(gamma * AIR_GAS_CONSTANT * t)
     m = v / a
     phi = np.clip(np.asarray(angle, float), 1e-4, 0.5 * np.pi)
     beta = gas.oblique_shock_angle(np.maximum(m, 1.0001), phi, gamma)
@@ -137,6 +138,31 @@ class PanelHeating:
         )
 
 
+def _check_options(mesh, nose_radius, leeward_fraction, stagnation, emissivity, turbulent_origin) -> str:
+    """One-line errors naming a bad panel-heating option; the stagnation correlation's own name."""
+    if turbulent_origin not in ("transition", "virtual"):
+        raise ParameterError(
+            "turbulent_origin", f"must be 'transition' or 'virtual', got {turbulent_origin!r}"
+        )
+    if not 0.0 < emissivity <= 1.0:
+        raise ParameterError("emissivity", f"must be within (0, 1], got {emissivity}")
+    stagnation = CORRELATION_ALIASES.get(stagnation, stagnation)
+    if stagnation not in STAGNATION_CORRELATIONS:
+        raise ParameterError(
+            "stagnation_correlation",
+            f"stagnation correlation must be one of {', '.join(STAGNATION_CORRELATIONS)}, got {stagnation!r}",
+        )
+    if not (np.isfinite(nose_radius) and nose_radius > 0.0):
+        raise ParameterError("nose_radius", f"nose radius must be a positive length [m], got {nose_radius}")
+    if not 0.0 <= leeward_fraction <= 1.0:
+        raise ParameterError(
+            "leeward_fraction", f"leeward_fraction must be within [0, 1], got {leeward_fraction}"
+        )
+    if mesh.n_panels == 0:
+        raise MeshError("panel heating needs a mesh with panels")
+    return stagnation
+
+
 def panel_heating(
     mesh,
     trajectory,
@@ -145,9 +171,8 @@ def panel_heating(
     nose_region: float | None = None,
     leeward_fraction: float = 0.02,
     transition_reynolds: float = 1.0e6,
-    atmosphere=None,
     every: int = 1,
-    stagnation: str = "003",
+    stagnation: str = "tauber",
     emissivity: float = 0.85,
     turbulent_origin: str = "transition",
 ) -> PanelHeating:
@@ -158,7 +183,10 @@ def panel_heating(
     cos^1.5 θ on a sphere); other windward panels the laminar or turbulent flat-plate value with their
     running length from the stagnation point; leeward panels ``leeward_fraction`` of the stagnation
     value (000 §3.5: a reduced flux). ``wall_temperature`` enters h_w/h_0 (cold wall by default).
-    ``stagnation``: the stagnation-point correlation — "003" (003 eq. 4.3, C = 1.83e-4), "sutton_graves"
+    The freestream temperature and pressure are those the trajectory recorded from its own atmosphere
+    (``trajectory.temperature``, ``.pressure``, ``.speed_of_sound``).
+    ``stagnation``: the stagnation-point correlation — "tauber" (Tauber's form as 003 eq. 4.3 writes it,
+    C = 1.83e-4; "003" is accepted for it), "sutton_graves"
     (k = 1.7415e-4, with the same 1 − h_w/h_0), or "fay_riddell" (equilibrium-air edge state; slow:
     about 4 ms per trajectory point). ``emissivity`` of the panels' surface sets the wall temperature
     about which the low-speed turbulent form's (T_w/556)^-1/2 is linearized (its radiative equilibrium).
@@ -166,33 +194,17 @@ def panel_heating(
     origin ahead of it where the turbulent heating equals the laminar heating at transition ("virtual";
     003 notes the effective origin lies ahead).
     """
-    if turbulent_origin not in ("transition", "virtual"):
-        raise ValueError(f"turbulent_origin must be 'transition' or 'virtual', got {turbulent_origin!r}")
-    if not 0.0 < emissivity <= 1.0:
-        raise ValueError(f"emissivity must be within (0, 1], got {emissivity}")
-    if stagnation not in STAGNATION_CORRELATIONS:
-        raise ValueError(
-            f"stagnation correlation must be one of {', '.join(STAGNATION_CORRELATIONS)}, got {stagnation!r}"
-        )
-    from reentry.aero import FlightConditions
-
-    if not (np.isfinite(nose_radius) and nose_radius > 0.0):
-        raise ValueError(f"nose radius must be a positive length [m], got {nose_radius}")
-    if not 0.0 <= leeward_fraction <= 1.0:
-        raise ValueError(f"leeward_fraction must be within [0, 1], got {leeward_fraction}")
-    if mesh.n_panels == 0:
-        raise ValueError("panel heating needs a mesh with panels")
-    if atmosphere is None:
-        from reentry.atmosphere import US76_ATMOSPHERE as atmosphere
+    stagnation = _check_options(mesh, nose_radius, leeward_fraction, stagnation, emissivity, turbulent_origin)
     sel = slice(None, None, every)
     t = trajectory.time[sel]
-    rho, v, h = trajectory.density[sel], trajectory.speed[sel], trajectory.altitude[sel]
-    temp = atmosphere(h, clamp=True).temperature
+    rho, v = trajectory.density[sel], trajectory.speed[sel]
+    temp = trajectory.temperature[sel]
+    air = (temp, trajectory.pressure[sel], trajectory.speed_of_sound[sel])
     cond = FlightConditions(np.maximum(trajectory.mach[sel], 1e-3), trajectory.alpha[sel], 0.0, np.nan)
     d = cond.flow_directions()
     tw = np.broadcast_to(np.asarray(wall_temperature, float), (mesh.n_panels,))
     tw_stag = wall_temperature if np.ndim(wall_temperature) == 0 else 300.0
-    q_stag, s_stag = _stagnation(stagnation, rho, v, temp, h, atmosphere, nose_radius, tw_stag)
+    q_stag, s_stag = _stagnation(stagnation, rho, v, air, nose_radius, tw_stag)
     # the transition length depends on the panel only through φ at each time: evaluate it on a 0.25° grid
     # of φ per time and interpolate (the oblique-shock solve on every panel and time dominated the cost)
     grid = np.linspace(0.0, 0.5 * np.pi, 361)
@@ -218,25 +230,29 @@ def panel_heating(
     return PanelHeating(t, q, q_stag, windward, slope, s_stag, scalar_wall)
 
 
-STAGNATION_CORRELATIONS = ("003", "sutton_graves", "fay_riddell")
+#: stagnation-point correlations by their authors' names
+STAGNATION_CORRELATIONS = ("tauber", "sutton_graves", "fay_riddell")
+#: earlier names still accepted: "003" is Tauber's form as seed 003 eq. (4.3) writes it
+CORRELATION_ALIASES = {"003": "tauber"}
 
 
-def _stagnation(kind, rho, v, temp, altitude, atmosphere, nose_radius, wall_temperature):
-    """Stagnation-point flux at the wall temperature and its slope −∂q/∂T_w [W/(m² K)]."""
+def _stagnation(kind, rho, v, air, nose_radius, wall_temperature):
+    """Stagnation-point flux at the wall temperature and its slope −∂q/∂T_w [W/(m² K)];
+    ``air`` = (T, p, a) of the freestream along the trajectory."""
+    temp, pressure, sound = air
     if kind == "fay_riddell":
-        fast = v > 1.2 * atmosphere(altitude, clamp=True).speed_of_sound
+        fast = v > 1.2 * sound
         q = np.zeros_like(v)
         slope = np.zeros_like(v)
         if fast.any():
-            p = atmosphere(altitude[fast], clamp=True).pressure
-            fr = fay_riddell(p, temp[fast], v[fast], nose_radius, wall_temperature)
+            fr = fay_riddell(pressure[fast], temp[fast], v[fast], nose_radius, wall_temperature)
             # q ∝ (h_0 − h_w) with h_w ≈ c_p T_w near the wall temperature
             q[fast] = fr.heat_flux
             slope[fast] = (
                 fr.heat_flux * CP_AIR / np.maximum(fr.total_enthalpy - CP_AIR * wall_temperature, 1.0)
             )
         return q, slope
-    if kind == "003":
+    if kind == "tauber":
         cold = stagnation_heat_flux(rho, v, nose_radius)
     else:
         cold = SUTTON_GRAVES_EARTH * np.sqrt(rho / nose_radius) * v**3

@@ -11,6 +11,8 @@ from importlib import resources
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from reentry.errors import ParameterError
+
 FloatArray = NDArray[np.float64]
 
 
@@ -88,7 +90,7 @@ def material(name: str) -> Material:
     """A material of the library by name (RCC, carbon_carbon, HRSI, LI900, aluminium_2024, ...)."""
     lib = _library()
     if name not in lib:
-        raise ValueError(f"unknown material {name!r}; the library has {', '.join(lib)}")
+        raise ParameterError("material", f"unknown material {name!r}; the library has {', '.join(lib)}")
     return lib[name]
 
 

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-SUTTON_GRAVES_EARTH = 1.7415e-4
+from reentry.constants import SUTTON_GRAVES_EARTH
 
 
 @dataclass(frozen=True)

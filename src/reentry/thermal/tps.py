@@ -78,11 +78,6 @@ def bilinear_thickness(
     return nose_thickness * along * np.where(np.asarray(windward, bool), 1.0, leeward_ratio)
 
 
-def tps_mass(areas: ArrayLike, thickness: ArrayLike, density: ArrayLike) -> float:
-    """Σ A t ρ [kg]."""
-    return float(np.sum(np.asarray(areas) * np.asarray(thickness) * np.asarray(density)))
-
-
 @dataclass(frozen=True)
 class CabinModel:
     """003 §4(c): cabin contents (mass [kg], specific heat [J/(kg K)]) inside a cylindrical vessel of radius

@@ -1,0 +1,264 @@
+"""Every builder from a validated case file to core objects, in one place (the job layer).
+
+The core never sees a case file: these functions turn its validated parts into frozen physics objects
+(atmosphere, planet, pressure models, vehicle design, mission, TPS options, corridor limits) and turn
+the core's own errors (:class:`reentry.errors.InputError` and its kinds) into :class:`CaseFileError`
+with the case file's key path.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import csv
+import math
+from collections.abc import Iterator, Mapping
+from pathlib import Path
+
+import numpy as np
+
+from reentry.aero.model import FrictionModel, PressureModel, SurfaceMethods, sim_preset
+from reentry.aero.options import PotentialOptions, RegimeBand, RegimeOptions
+from reentry.atmosphere.base import Atmosphere, PerturbedAtmosphere, TabulatedMultiplier
+from reentry.atmosphere.simple import ExponentialAtmosphere, TabulatedAtmosphere
+from reentry.atmosphere.us76 import US76_ATMOSPHERE
+from reentry.config import CaseFile, CaseFileError
+from reentry.config.schema import AeroSpec, AtmosphereSpec, MissionSpec, PlanetSpec, ThermalSpec, VehicleSpec
+from reentry.corridor.setup import CorridorLimits
+from reentry.errors import InputError
+from reentry.geometry.families import ReferenceOverride
+from reentry.geometry.mesh import Reference
+from reentry.mdo import AeroOptions, EvaluationOptions, GuidanceDesign, Mission, VehicleDesign
+from reentry.planet import EARTH, Planet
+from reentry.thermal.design import TPSOptions, tps_stack
+from reentry.thermal.materials import Material, material
+from reentry.thermal.tps import CabinModel
+from reentry.trajectory import SimulationOptions, StopConditions, TableAero
+
+
+@contextlib.contextmanager
+def case_key(source: str, prefix: str) -> Iterator[None]:
+    """Turn a core :class:`InputError` raised inside into a :class:`CaseFileError` at ``prefix.<name>``."""
+    try:
+        yield
+    except CaseFileError:
+        raise
+    except InputError as exc:
+        key = f"{prefix}.{exc.name}" if exc.name else prefix
+        raise CaseFileError(source, key, exc.message) from None
+
+
+def atmosphere(spec: AtmosphereSpec, base_dir: str | Path = ".") -> Atmosphere:
+    """The atmosphere a case file asks for, with its density dispersion applied (``table_file``
+    relative to ``base_dir``, the case file's folder)."""
+    atm: Atmosphere
+    if spec.model == "us76":
+        atm = US76_ATMOSPHERE
+    elif spec.model == "exponential":
+        atm = ExponentialAtmosphere(spec.density_sea_level_kg_m3, spec.scale_height_m)
+    else:
+        assert spec.table_file is not None  # enforced by the schema
+        atm = TabulatedAtmosphere.from_csv(Path(base_dir) / spec.table_file)
+    if spec.density_multiplier_profile is not None:
+        prof = np.array(spec.density_multiplier_profile, dtype=float)
+        table = TabulatedMultiplier(prof[:, 0], prof[:, 1] * spec.density_multiplier)
+        atm = PerturbedAtmosphere(atm, table)
+    elif spec.density_multiplier != 1.0:
+        f = spec.density_multiplier
+        atm = PerturbedAtmosphere(atm, lambda z: np.full_like(z, f))
+    return atm
+
+
+def planet(spec: PlanetSpec) -> tuple[Planet, str]:
+    """The planet and gravity model a case file asks for (rotation switched off if asked)."""
+    return (EARTH if spec.rotation else EARTH.non_rotating()), spec.gravity
+
+
+def pressure_models(spec: AeroSpec) -> tuple[PressureModel, FrictionModel | None]:
+    """Pressure and friction models from a vehicle's ``[vehicle.aero]`` table."""
+    if spec.preset is not None:
+        base = sim_preset(spec.preset)
+        default, per_tag = base.default, dict(base.per_tag)
+    else:
+        default, per_tag = SurfaceMethods(spec.compression, spec.expansion), {}
+    for tag, m in spec.tags.items():
+        start = per_tag.get(tag, default)
+        per_tag[tag] = SurfaceMethods(m.compression or start.compression, m.expansion or start.expansion)
+    model = PressureModel(default, per_tag, tuple(spec.base_tags), spec.gamma, spec.effective_gamma)
+    friction = FrictionModel(spec.wall_temperature_K, spec.transition_reynolds) if spec.friction else None
+    return model, friction
+
+
+def regime_options(spec: AeroSpec) -> RegimeOptions:
+    """:class:`RegimeOptions` (panel method, blend, inclination by Mach) from ``[vehicle.aero]``."""
+    return RegimeOptions(
+        spec.subsonic_mach_max,
+        spec.supersonic_mach_min,
+        tuple(RegimeBand(b.mach_min, b.mach_max, b.regime) for b in spec.regime_bands),
+        PotentialOptions(
+            compressibility=spec.compressibility,
+            trailing_edge_angle=math.radians(spec.trailing_edge_angle_deg),
+            wake_tags=tuple(spec.wake_tags),
+            base_tags=tuple(spec.base_tags) if spec.base_wake else (),
+        ),
+        spec.induced_drag,
+        spec.low_speed_friction,
+    ).forced(spec.regime)
+
+
+def aero_options(spec: AeroSpec) -> AeroOptions:
+    """The flight table's settings: inclination methods, or with ``all_mach_table`` every regime."""
+    model, _ = pressure_models(spec)
+    all_mach = spec.all_mach_table and spec.regime != "inclination"
+    return AeroOptions(model, regime_options(spec) if all_mach else None)
+
+
+def reference(spec: VehicleSpec) -> ReferenceOverride | None:
+    """The case's reference quantities over the family's (``None``: the family's own)."""
+    if not (spec.reference_area_m2 or spec.reference_length_m or spec.moment_reference_m):
+        return None
+    return ReferenceOverride(spec.reference_area_m2, spec.reference_length_m, spec.moment_reference_m)
+
+
+def read_aero_table(path: Path, source: str) -> TableAero:
+    """A CSV of mach, alpha_deg, CL, CD filling a Mach × α grid (``#`` lines are comments)."""
+    try:
+        rows = list(csv.DictReader(r for r in path.read_text().splitlines() if not r.startswith("#")))
+        mach = sorted({float(r["mach"]) for r in rows})
+        alpha = sorted({float(r["alpha_deg"]) for r in rows})
+        cl = np.full((len(mach), len(alpha)), np.nan)
+        cd = np.full_like(cl, np.nan)
+        for r in rows:
+            i, j = mach.index(float(r["mach"])), alpha.index(float(r["alpha_deg"]))
+            cl[i, j], cd[i, j] = float(r["CL"]), float(r["CD"])
+    except (OSError, KeyError, ValueError) as exc:
+        raise CaseFileError(source, "vehicle.aero_table_file", f"cannot read {path} ({exc})") from None
+    if np.isnan(cl).any():
+        raise CaseFileError(
+            source, "vehicle.aero_table_file", f"{path}: the table must fill a Mach x alpha grid"
+        )
+    return TableAero(np.array(mach), np.radians(alpha), cl, cd)
+
+
+def vehicle_design(
+    case: CaseFile, base_dir: str | Path, source: str, overrides: Mapping[str, float] | None = None
+) -> VehicleDesign:
+    """The ``[vehicle]`` table as a :class:`VehicleDesign` (``overrides``: family parameters from the
+    command line, ``--set``)."""
+    v = case.vehicle
+    if v is None:
+        raise CaseFileError(source, "vehicle", "this job needs a [vehicle] table")
+    if v.aero_table_file:
+        if v.reference_area_m2 is None:
+            raise CaseFileError(source, "vehicle.reference_area_m2", "needed with aero_table_file")
+        table = read_aero_table(Path(base_dir) / v.aero_table_file, source)
+        ref = Reference(v.reference_area_m2, v.reference_length_m or math.sqrt(v.reference_area_m2))
+        return VehicleDesign(v.name, "", {}, v.mass_kg, ref, v.nose_radius_m, table)
+    params = {**v.parameters, **(overrides or {})}
+    return VehicleDesign(v.name, v.family, params, v.mass_kg, reference(v), v.nose_radius_m)
+
+
+def guidance_design(spec: MissionSpec) -> GuidanceDesign:
+    """``[mission.guidance]`` in SI and radians."""
+    g = spec.guidance
+    r = math.radians
+    return GuidanceDesign(
+        kind=g.type,
+        alpha=r(g.alpha_deg),
+        bank=r(g.bank_deg),
+        variable=g.schedule_variable,
+        points=tuple(g.schedule_points),
+        schedule_alpha=tuple(r(a) for a in g.schedule_alpha_deg),
+        schedule_bank=None if g.schedule_bank_deg is None else tuple(r(b) for b in g.schedule_bank_deg),
+        reference_corridor_fraction=g.reference_corridor_fraction,
+        reference_speed=tuple(g.reference_speed_m_s),
+        reference_drag=tuple(g.reference_drag_m_s2),
+        target_crossrange=g.target_crossrange_m,
+        deadband=g.deadband_m,
+        max_crossrange=g.max_crossrange,
+        gain_drag=g.gain_drag,
+        gain_hdot=g.gain_hdot,
+        gain_alpha=g.gain_alpha,
+        entry_drag=g.entry_drag_m_s2,
+    )
+
+
+def mission(case: CaseFile, base_dir: str | Path, source: str) -> Mission:
+    """``[mission]`` with the case's planet and atmosphere as a :class:`Mission`."""
+    m = case.mission
+    if m is None:
+        raise CaseFileError(source, "mission", "a flight needs a [mission] table with [mission.entry]")
+    pl, gravity = planet(case.planet)
+    st, it = m.stop, m.integration
+    stop = StopConditions(
+        st.altitude_min_m, st.mach_min, st.speed_min_m_s, st.skip_out_altitude_m, st.time_max_s
+    )
+    opt = SimulationOptions(
+        method=it.method, step=it.step_s, output_step=it.output_step_s, gravity=gravity,
+        rotation=case.planet.rotation, planar=it.planar,
+    )  # fmt: skip
+    return Mission(
+        m.name, m.entry.to_state(), guidance_design(m), stop, opt, pl, atmosphere(case.atmosphere, base_dir)
+    )
+
+
+def _material(spec: ThermalSpec, key: str, source: str) -> Material:
+    with case_key(source, "thermal"):
+        try:
+            return material(getattr(spec, key))
+        except InputError as exc:
+            raise CaseFileError(source, f"thermal.{key}", exc.message) from None
+
+
+def tps_options(spec: ThermalSpec | None, source: str) -> TPSOptions:
+    """``[thermal]``'s TPS layout, wall model and sizing as :class:`TPSOptions`."""
+    spec = spec or ThermalSpec()
+    c = spec.cabin
+    cabin = None
+    if c is not None:
+        cabin = CabinModel(
+            c.contents_mass_kg,
+            c.contents_specific_heat_J_kgK,
+            c.radius_m,
+            c.length_m,
+            c.insulation_thickness_m,
+            c.insulation_conductivity_W_mK,
+        )
+    same = {k: getattr(spec, k) for k in TPSOptions.__dataclass_fields__ if hasattr(spec, k)}
+    for k in ("nose_material", "body_material", "structure_material"):
+        same[k] = _material(spec, k, source)
+    same.update(nose_tags=tuple(spec.nose_tags), cabin=cabin)
+    return TPSOptions(**same)
+
+
+def corridor_limits(spec: ThermalSpec | None, source: str) -> CorridorLimits:
+    """``[thermal]``'s corridor limits (003 §3), with the nose stack for the conduction-aware boundary."""
+    spec = spec or ThermalSpec()
+    tps = tps_options(spec, source)
+    return CorridorLimits(
+        max_load_factor=spec.max_load_factor_g,
+        max_dynamic_pressure=spec.max_dynamic_pressure_Pa,
+        stagnation_temperature=spec.stagnation_temperature_limit_K,
+        stagnation_emissivity=tps.nose_material.emissivity,
+        lower_surface_temperature=spec.lower_surface_temperature_limit_K,
+        lower_surface_emissivity=tps.body_material.emissivity,
+        lower_surface_x=spec.lower_surface_x_m,
+        hot_wall=spec.hot_wall,
+        conduction=spec.corridor_conduction,
+        nose_stack=tps_stack(tps, tps.nose_material, spec.nose_thickness_m),
+        initial_temperature=spec.initial_temperature_K,
+        conduction_scheme=spec.conduction_scheme,
+    )
+
+
+def evaluation_options(
+    case: CaseFile, source: str, tps: bool = False, corridor: bool = False
+) -> EvaluationOptions:
+    """The analyses a job runs: flight aerodynamics of the mesh, TPS design (``tps``), corridor output."""
+    v = case.vehicle
+    aero = aero_options(v.aero) if v is not None and not v.aero_table_file else None
+    return EvaluationOptions(
+        aero,
+        tps_options(case.thermal, source) if tps else None,
+        corridor_limits(case.thermal, source),
+        corridor,
+    )

@@ -1,0 +1,146 @@
+"""One design through the whole chain: geometry → flight aerodynamics → guided trajectory → panel heating
+and TPS → mass. Deterministic, no file I/O, no plotting; the result is typed and picklable — the unit
+that optimizers, parallel workers and the seed studies call."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+
+from reentry.corridor.boundaries import Corridor
+from reentry.corridor.setup import CorridorLimits
+from reentry.errors import ParameterError
+from reentry.geometry.families import ReferenceOverride, get_family
+from reentry.geometry.mesh import Reference
+from reentry.geometry.vehicle import Vehicle, table_vehicle, vehicle_from_mesh
+from reentry.mass import MassBreakdown, MassItem
+from reentry.mdo.chain import AeroOptions, Mission, corridor_of, flight_aero, flight_inputs
+from reentry.thermal.design import TPSDesign, TPSOptions, design_tps
+from reentry.thermal.heating import PanelHeating, panel_heating
+from reentry.trajectory import TableAero, simulate
+from reentry.trajectory.result import Trajectory
+
+#: wall temperature [K] the panel fluxes are computed for (the hot-wall slope carries them to the wall's own)
+COLD_WALL_K = 300.0
+
+#: stop reasons that make a flight unusable as a design (a physical outcome, reported as the failure)
+FAILED_STOPS = ("skip-out", "time limit")
+
+
+@dataclass(frozen=True)
+class VehicleDesign:
+    """A vehicle as an optimizer sees it: family and parameter values (family units, ``_deg`` at this
+    surface), entry mass [kg], reference overrides (:class:`ReferenceOverride`); or, with
+    ``aero_table``, a vehicle known by its aerodynamic table and its :class:`Reference` only.
+    ``nose_radius`` [m]: only for a vehicle whose geometry reports none (a table vehicle, a sharp or
+    flat-nosed family)."""
+
+    name: str
+    family: str = ""
+    parameters: Mapping[str, float] = field(default_factory=dict)
+    mass: float | None = None
+    reference: ReferenceOverride | Reference | None = None
+    nose_radius: float | None = None
+    aero_table: TableAero | None = None
+
+    def with_parameters(self, **values: float) -> VehicleDesign:
+        """The same design with some family parameters changed (a design-variable update)."""
+        return VehicleDesign(
+            self.name, self.family, {**self.parameters, **values}, self.mass, self.reference,
+            self.nose_radius, self.aero_table,
+        )  # fmt: skip
+
+
+@dataclass(frozen=True)
+class EvaluationOptions:
+    """The analyses' settings: flight-table aerodynamics, TPS design (``None``: no heating/TPS) and
+    corridor limits (for a drag-tracking reference and the corridor output)."""
+
+    aero: AeroOptions | None = None
+    tps: TPSOptions | None = None
+    corridor: CorridorLimits | None = None
+    corridor_output: bool = False
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """One design's results: its vehicle, flight table, trajectory, heating, TPS, mass breakdown,
+    corridor (when asked) and the failure reason (``None``: the design flew; otherwise a physical outcome
+    such as a skip-out, said in words)."""
+
+    vehicle: Vehicle
+    aero: Callable
+    trajectory: Trajectory
+    heating: PanelHeating | None
+    tps: TPSDesign | None
+    mass: MassBreakdown
+    corridor: Corridor | None
+    failure: str | None = None
+
+    @property
+    def feasible(self) -> bool:
+        return self.failure is None
+
+
+def build_vehicle(design: VehicleDesign) -> Vehicle:
+    """The design's :class:`Vehicle`, its mesh built once (a table vehicle has none)."""
+    if design.aero_table is not None:
+        if design.reference is None:
+            raise ParameterError("reference_area_m2", "a table vehicle needs its reference area")
+        return table_vehicle(design.name, design.reference, design.mass, design.nose_radius)
+    family = get_family(design.family)
+    params = family.parse(design.parameters)
+    mesh = family.build(params)
+    if design.reference is not None:
+        mesh = mesh.with_reference(design.reference.applied(mesh.reference))
+    return vehicle_from_mesh(
+        design.name, design.family, params.as_dict(), mesh, family.derived(params, mesh), design.mass,
+        design.nose_radius,
+    )  # fmt: skip
+
+
+def evaluate(
+    design: VehicleDesign, mission: Mission, options: EvaluationOptions, vehicle: Vehicle | None = None
+) -> Evaluation:
+    """Fly and size one design (see the module docstring). ``vehicle``: the design's vehicle when the
+    caller has already built it (it is built here otherwise)."""
+    vehicle = vehicle if vehicle is not None else build_vehicle(design)
+    if design.aero_table is not None:
+        aero = design.aero_table
+    else:
+        if options.aero is None:
+            raise ParameterError("aero", "evaluating a vehicle with a mesh needs the aerodynamic options")
+        aero = flight_aero(vehicle, options.aero)
+    fi = flight_inputs(vehicle, aero, mission, options.corridor)
+    tr = simulate(
+        fi.model, fi.initial, fi.guidance, fi.planet, fi.atmosphere, fi.stop, fi.options, fi.heating
+    )
+    heating = tps = None
+    items = [MassItem("entry mass (given)", vehicle.require_mass(), "gross", "vehicle definition")]
+    if options.tps is not None:
+        if vehicle.mesh is None:
+            raise ParameterError("thermal", f"TPS design needs the vehicle's mesh; {vehicle.name!r} has none")
+        heating = vehicle_heating(vehicle, tr, options.tps)
+        tps = design_tps(vehicle.mesh, heating, options.tps)
+        items.extend(tps.mass_items())
+    corridor = corridor_of(fi.model, vehicle, mission, options.corridor) if options.corridor_output else None
+    failure = None
+    if tr.stop_reason in FAILED_STOPS:
+        failure = f"the entry ended on {tr.stop_reason} at t = {tr.time[-1]:.0f} s"
+    return Evaluation(vehicle, aero, tr, heating, tps, MassBreakdown(tuple(items)), corridor, failure)
+
+
+def vehicle_heating(vehicle: Vehicle, trajectory: Trajectory, options: TPSOptions) -> PanelHeating:
+    """Panel heating of the vehicle's mesh along the trajectory, on the vehicle's own nose radius and
+    the atmosphere the trajectory recorded."""
+    return panel_heating(
+        vehicle.mesh,
+        trajectory,
+        vehicle.require_nose_radius(),
+        COLD_WALL_K,
+        leeward_fraction=options.leeward_fraction,
+        transition_reynolds=options.transition_reynolds,
+        stagnation=options.stagnation_correlation,
+        emissivity=options.body_material.emissivity,
+        turbulent_origin=options.turbulent_origin,
+    )
