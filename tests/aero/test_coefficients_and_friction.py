@@ -12,7 +12,7 @@ from reentry.aero import (
     sim_preset,
 )
 from reentry.aero.friction import wall_shear
-from reentry.aero.model import models_from_spec
+from reentry.cases.build import pressure_models
 from reentry.config import AeroSpec
 from reentry.geometry import Reference, build_family
 from reentry.geometry.primitives import flat_plate
@@ -63,7 +63,7 @@ def test_per_tag_methods_change_only_those_panels():
 
 def test_models_from_vehicle_file_spec():
     spec = AeroSpec(preset="SIM-II", tags={"winglet": {"expansion": "vacuum"}}, friction=True)
-    model, friction = models_from_spec(spec)
+    model, friction = pressure_models(spec)
     assert model.methods_for("wing_body").compression == "tangent_wedge"
     assert model.methods_for("nose").compression == "modified_newtonian"
     assert model.methods_for("winglet").expansion == "vacuum"

@@ -168,7 +168,7 @@ def test_trailing_edges_and_blunt_base_wake():
     assert trailing_edges(wing(4.0, 1.0, "rectangular", 0.08, 8, 10)).count == 10
     assert trailing_edges(sphere(1.0, 16)).count == 0
     case = load_case(V / "space_rescue.toml")
-    mesh = vehicle_mesh(case.vehicle, "sr", {"panel_size_m": 0.3})
+    mesh = vehicle_mesh(case.vehicle.family, {**case.vehicle.parameters, "panel_size_m": 0.3})
     slopes = []
     for base in (("base",), ()):
         s = PotentialSolver(mesh, PotentialOptions(base_tags=base))
@@ -183,10 +183,9 @@ def test_trailing_edges_and_blunt_base_wake():
 def test_symmetric_vehicle_has_no_lateral_loads_at_zero_sideslip():
     """The 000 glider mesh is mirror-symmetric; the panel method (flat-panel centroids, symmetric
     gradients) keeps C_Y, C_l, C_n at round-off at β = 0 and gives a side force of the right sign at β."""
-    from reentry.config import load_case
     from reentry.geometry import vehicle_mesh
 
-    mesh = vehicle_mesh(load_case(V / "glider.toml").vehicle, "g", {"panel_size_m": 0.3})
+    mesh = vehicle_mesh(*_family_and_parameters(V / "glider.toml", {"panel_size_m": 0.3}))
     c = MultiRegimeModel(mesh).coefficients(
         FlightConditions(np.full(3, 0.3), np.radians([0.0, 10.0, 10.0]), np.radians([0.0, 0.0, 5.0]), 0.0)
     )
@@ -207,10 +206,9 @@ def test_cli_trim_subsonic_uses_the_panel_method(capsys):
 def test_gothert_and_prandtl_glauert_paths_agree_in_the_incompressible_limit():
     """At Mach → 0 both compressibility paths are the same incompressible solution, base pressure and
     Trefftz drag included (the 003 vehicle has a base): coefficients equal to round-off."""
-    from reentry.config import load_case
     from reentry.geometry import vehicle_mesh
 
-    mesh = vehicle_mesh(load_case(V / "space_rescue.toml").vehicle, "sr", {"panel_size_m": 0.4})
+    mesh = vehicle_mesh(*_family_and_parameters(V / "space_rescue.toml", {"panel_size_m": 0.4}))
     cond = FlightConditions.grid(1e-6, np.radians([0.0, 6.0]), 0.0, 0.0)
     out = []
     for comp in ("gothert", "prandtl_glauert"):
@@ -226,12 +224,11 @@ def test_sliver_panels_and_wake_gaps_on_a_union_mesh():
     a low-aspect-ratio wing-body, bounded drag rising with lift); its wake has a gap across the
     fuselage, where the Trefftz series is not used. A cone's base rim is not a trailing edge."""
     from reentry.aero.potential import potential_coefficients, trailing_edges
-    from reentry.config import load_case
     from reentry.geometry import vehicle_mesh
     from reentry.geometry.primitives import cone
 
     assert trailing_edges(cone(1.0, 0.5, 24)).count == 0
-    mesh = vehicle_mesh(load_case(V / "hypersonic_xv.toml").vehicle, "xv", {"panel_size_m": 0.3})
+    mesh = vehicle_mesh(*_family_and_parameters(V / "hypersonic_xv.toml", {"panel_size_m": 0.3}))
     s = PotentialSolver(mesh)
     assert s.slivers > 0
     c = potential_coefficients(s, FlightConditions.grid(0.3, np.radians([0.0, 6.0])), induced_drag="trefftz")
@@ -255,3 +252,11 @@ def test_cli_aero_writes_the_surface_pressure_field(tmp_path, capsys):
         assert cp.min() < 0.0
     assert main([*base, "--mach", "1.0", "--vtu", str(tmp_path / "x.vtu")]) == 2
     assert "blends forces" in capsys.readouterr().err
+
+
+def _family_and_parameters(path, overrides):
+    """(family, parameters with ``overrides``) of the vehicle file at ``path``."""
+    from reentry.config import load_case
+
+    v = load_case(path).vehicle
+    return v.family, {**v.parameters, **overrides}

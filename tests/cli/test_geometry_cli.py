@@ -53,7 +53,10 @@ def test_families_export_plot_and_reimport(tmp_path, capsys, name, suffix):
     assert main(args) == 0
     summary = json.loads(capsys.readouterr().out)
     back = read_mesh(out_file)
-    mesh = vehicle_mesh(load_case(VEHICLES / f"{name}.toml").vehicle)
+    mesh = vehicle_mesh(
+        load_case(VEHICLES / f"{name}.toml").vehicle.family,
+        load_case(VEHICLES / f"{name}.toml").vehicle.parameters,
+    )
     assert mesh.n_panels == summary["panels"]
     # STL and Cart3D hold triangles: compare with the triangulated mesh (a warped quad's two triangles
     # differ slightly in area from its mean-plane area)

@@ -133,7 +133,7 @@ def test_glider_landing_touchdown_speed_000():
     from reentry.geometry import vehicle_mesh
 
     case = load_case("examples/vehicles/glider.toml")
-    mesh = vehicle_mesh(case.vehicle, "glider", {"panel_size_m": 0.2})
+    mesh = vehicle_mesh(case.vehicle.family, {**case.vehicle.parameters, "panel_size_m": 0.2})
     c = MultiRegimeModel(mesh).coefficients(FlightConditions.grid(0.3, np.radians([0.0, 10.0]), 0.0, 0.0))
     v_td = float(touchdown_speed(case.vehicle.mass_kg, mesh.reference.area, c.CL[1]))
     assert 3.0 < c.L_over_D[1] < 10.0  # a lifting body of aspect ratio 1.6

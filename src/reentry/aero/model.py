@@ -3,13 +3,11 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 from reentry.aero.names import COMPRESSION_METHODS as COMPRESSION
 from reentry.aero.names import EXPANSION_METHODS as EXPANSION
 from reentry.aero.names import FRICTION_STATES, METHOD_PRESETS
-from reentry.aero.options import PotentialOptions, RegimeBand, RegimeOptions
 from reentry.errors import InputError
 
 
@@ -102,35 +100,3 @@ def sim_preset(name: str, nose_tags: tuple[str, ...] = ("nose",)) -> PressureMod
         SurfaceMethods(body, "prandtl_meyer"),
         {t: SurfaceMethods("modified_newtonian", "prandtl_meyer") for t in nose_tags},
     )
-
-
-def models_from_spec(spec) -> tuple[PressureModel, FrictionModel | None]:
-    """Pressure and friction models from a vehicle's ``[vehicle.aero]`` table (``AeroSpec``)."""
-    if spec.preset is not None:
-        base = sim_preset(spec.preset)
-        default, per_tag = base.default, dict(base.per_tag)
-    else:
-        default, per_tag = SurfaceMethods(spec.compression, spec.expansion), {}
-    for tag, m in spec.tags.items():
-        start = per_tag.get(tag, default)
-        per_tag[tag] = SurfaceMethods(m.compression or start.compression, m.expansion or start.expansion)
-    model = PressureModel(default, per_tag, tuple(spec.base_tags), spec.gamma, spec.effective_gamma)
-    friction = FrictionModel(spec.wall_temperature_K, spec.transition_reynolds) if spec.friction else None
-    return model, friction
-
-
-def regime_options_from_spec(spec):
-    """:class:`~reentry.aero.options.RegimeOptions` from a vehicle's ``[vehicle.aero]`` table."""
-    return RegimeOptions(
-        spec.subsonic_mach_max,
-        spec.supersonic_mach_min,
-        tuple(RegimeBand(b.mach_min, b.mach_max, b.regime) for b in spec.regime_bands),
-        PotentialOptions(
-            compressibility=spec.compressibility,
-            trailing_edge_angle=math.radians(spec.trailing_edge_angle_deg),
-            wake_tags=tuple(spec.wake_tags),
-            base_tags=tuple(spec.base_tags) if spec.base_wake else (),
-        ),
-        spec.induced_drag,
-        spec.low_speed_friction,
-    ).forced(spec.regime)

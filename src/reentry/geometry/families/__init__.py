@@ -69,19 +69,7 @@ def vehicle_mesh(
     defaults for the others), with ``reference`` replacing its reference quantities where given.
 
     Raises :class:`ParameterError` (``.name``: the parameter) or :class:`MeshError`.
-
-    Deprecated form, kept while the job layer moves to ``reentry.cases.build``: ``vehicle_mesh(spec,
-    source, overrides)`` with a ``[vehicle]`` spec (any object with ``family``, ``parameters``,
-    ``reference_area_m2``, ``reference_length_m``, ``moment_reference_m``).
     """
-    if not isinstance(family, str):
-        # legacy positional call: (spec, source, overrides); the source string is not needed here
-        spec, overrides = family, reference
-        params = {**spec.parameters, **(overrides or {})}
-        ref = None
-        if spec.reference_area_m2 or spec.reference_length_m or spec.moment_reference_m:
-            ref = ReferenceOverride(spec.reference_area_m2, spec.reference_length_m, spec.moment_reference_m)
-        return vehicle_mesh(spec.family, params, ref)
     fam = get_family(family)
     mesh = fam.build(parameters)
     if reference is not None:
