@@ -14,25 +14,24 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from reentry.trajectory.state import EntryState
-
-#: Vehicle families known to reentry (the five seed families and the geometric primitives).
-FAMILIES = (
-    "glider",
-    "hypersonic_xv",
-    "starship",
-    "space_rescue",
-    "launcher",
-    "sphere",
-    "cone",
-    "sphere_cone",
-    "cylinder",
-    "ogive",
-    "flat_plate",
-    "wedge",
-    "ellipsoid",
-    "capsule",
+from reentry.aero.names import (
+    BAND_REGIMES,
+    COMPRESSIBILITY,
+    COMPRESSION_METHODS,
+    EXPANSION_METHODS,
+    INDUCED_DRAG,
+    METHOD_PRESETS,
+    REGIMES,
 )
+from reentry.geometry.families import FAMILY_NAMES as FAMILIES
+from reentry.planet.earth import GravityModel
+from reentry.thermal.names import (
+    CONDUCTION_SCHEMES,
+    CORRELATION_ALIASES,
+    STAGNATION_CORRELATIONS,
+    WALL_MODELS,
+)
+from reentry.trajectory.state import EntryState
 
 
 class _Model(BaseModel):
@@ -74,7 +73,7 @@ class PlanetSpec(_Model):
     """``[planet]``: gravity model and rotation."""
 
     name: Literal["earth"] = Field("earth", description="planet (earth)")
-    gravity: Literal["point_mass", "j2"] = Field("j2", description="gravity model: point_mass or j2")
+    gravity: GravityModel = Field("j2", description="gravity model: point_mass or j2")
     rotation: bool = Field(True, description="include the planet's rotation (true/false)")
 
 
@@ -221,10 +220,6 @@ class MissionSpec(_Model):
         return data
 
 
-COMPRESSION_METHODS = ("newtonian", "modified_newtonian", "tangent_wedge", "tangent_cone", "van_dyke")
-EXPANSION_METHODS = ("prandtl_meyer", "vacuum", "zero")
-
-
 class TagMethodsSpec(_Model):
     """Methods for the panels of one tag (``[vehicle.aero.tags.<tag>]``)."""
 
@@ -237,7 +232,7 @@ class RegimeBandSpec(_Model):
 
     mach_min: float = Field(ge=0.0, description="lowest Mach number of the band")
     mach_max: float = Field(gt=0.0, description="highest Mach number of the band")
-    regime: Literal["potential", "inclination"] = Field(description="potential or inclination")
+    regime: Literal[BAND_REGIMES] = Field(description="potential or inclination")
 
     @model_validator(mode="after")
     def _ordered(self) -> RegimeBandSpec:
@@ -251,9 +246,7 @@ class RegimeBandSpec(_Model):
 class AeroSpec(_Model):
     """``[vehicle.aero]``: pressure methods (by preset, default and per tag), base panels, friction."""
 
-    preset: Literal["SIM-I", "SIM-II"] | None = Field(
-        None, description="000 Table 4 grouping: SIM-I or SIM-II"
-    )
+    preset: Literal[METHOD_PRESETS] | None = Field(None, description="000 Table 4 grouping: SIM-I or SIM-II")
     compression: Literal[COMPRESSION_METHODS] = Field(
         "modified_newtonian", description="windward method: " + ", ".join(COMPRESSION_METHODS)
     )
@@ -271,16 +264,16 @@ class AeroSpec(_Model):
         300.0, gt=0.0, le=5000.0, description="wall temperature for friction [K]"
     )
     transition_reynolds: float = Field(1.0e6, gt=0.0, description="transition Reynolds number (003: 1e6)")
-    regime: Literal["auto", "potential", "inclination"] = Field(
+    regime: Literal[REGIMES] = Field(
         "auto", description="auto: panel method subsonic, inclination supersonic, blend between"
     )
     subsonic_mach_max: float = Field(0.8, gt=0.0, lt=0.94, description="top of the panel-method range")
     supersonic_mach_min: float = Field(1.2, gt=1.0, le=5.0, description="bottom of the inclination range")
     regime_bands: list[RegimeBandSpec] = Field(default_factory=list, description="per-Mach-band overrides")
-    compressibility: Literal["gothert", "prandtl_glauert", "karman_tsien", "none"] = Field(
+    compressibility: Literal[COMPRESSIBILITY] = Field(
         "gothert", description="subsonic compressibility: Göthert's rule, or a correction of C_p"
     )
-    induced_drag: Literal["trefftz", "pressure"] = Field(
+    induced_drag: Literal[INDUCED_DRAG] = Field(
         "trefftz", description="subsonic induced drag from the Trefftz plane or pressure integration"
     )
     low_speed_friction: bool = Field(True, description="turbulent friction with form factor below Mach 1")
@@ -504,12 +497,12 @@ class ThermalSpec(_Model):
         None, gt=0.0, description="corridor lower-surface limit [K]"
     )
     lower_surface_x_m: float = Field(4.5, gt=0.0, description="lower-surface reference point (003: 4.5 m)")
-    wall_model: Literal["energy_balance", "radiative_equilibrium"] = Field(
+    wall_model: Literal[WALL_MODELS] = Field(
         "energy_balance",
         description="outer wall: energy balance coupled to conduction (003 eq. 4.1) or radiative-equilibrium "
         "temperature imposed on the conduction (000 §3.5)",
     )
-    stagnation_correlation: Literal["tauber", "sutton_graves", "fay_riddell", "003"] = Field(
+    stagnation_correlation: Literal[STAGNATION_CORRELATIONS + tuple(CORRELATION_ALIASES)] = Field(
         "tauber",
         description="stagnation-point heating: Tauber's form of 003 eq. 4.3 (C = 1.83e-4; '003' is accepted "
         "for it), Sutton–Graves (1.7415e-4) or "
@@ -531,7 +524,7 @@ class ThermalSpec(_Model):
         "stack held at the limit along the boundary from the entry speed on (003 §3); false: radiative "
         "equilibrium",
     )
-    conduction_scheme: Literal["backward_euler", "crank_nicolson"] = Field(
+    conduction_scheme: Literal[CONDUCTION_SCHEMES] = Field(
         "backward_euler", description="time scheme of the in-depth conduction"
     )
     structure: bool = Field(

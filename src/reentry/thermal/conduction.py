@@ -22,9 +22,11 @@ from numpy.typing import ArrayLike, NDArray
 
 from reentry.constants import STEFAN_BOLTZMANN
 from reentry.thermal.materials import Material
+from reentry.thermal.names import CONDUCTION_SCHEMES
 
 FloatArray = NDArray[np.float64]
-SCHEMES = {"backward_euler": 1.0, "crank_nicolson": 0.5}  # θ of the θ-scheme
+#: θ of the θ-scheme for each scheme name
+SCHEMES = dict(zip(CONDUCTION_SCHEMES, (1.0, 0.5), strict=True))
 
 
 @dataclass(frozen=True)

@@ -28,6 +28,7 @@ from reentry.aero.coefficients import FlightConditions
 from reentry.atmosphere.base import sutherland_viscosity
 from reentry.constants import AIR_GAS_CONSTANT, CP_AIR, STEFAN_BOLTZMANN
 from reentry.errors import MeshError, ParameterError
+from reentry.thermal.names import CORRELATION_ALIASES, STAGNATION_CORRELATIONS
 from reentry.thermal.stagnation import SUTTON_GRAVES_EARTH, fay_riddell
 
 FloatArray = NDArray[np.float64]
@@ -228,12 +229,6 @@ def panel_heating(
     )
     scalar_wall = float(wall_temperature) if np.ndim(wall_temperature) == 0 else float("nan")
     return PanelHeating(t, q, q_stag, windward, slope, s_stag, scalar_wall)
-
-
-#: stagnation-point correlations by their authors' names
-STAGNATION_CORRELATIONS = ("tauber", "sutton_graves", "fay_riddell")
-#: earlier names still accepted: "003" is Tauber's form as seed 003 eq. (4.3) writes it
-CORRELATION_ALIASES = {"003": "tauber"}
 
 
 def _stagnation(kind, rho, v, air, nose_radius, wall_temperature):
