@@ -10,6 +10,10 @@ from __future__ import annotations
 #: Standard acceleration of gravity [m/s^2] (CGPM 1901; US76 Table 2).
 G0 = 9.80665
 
+#: Sutton–Graves stagnation-point heating constant for Earth air, k in q = k sqrt(ρ / R_n) V³
+#: [kg^0.5 / m] (Sutton & Graves, NASA TR R-376, 1971).
+SUTTON_GRAVES_EARTH = 1.7415e-4
+
 #: Stefan–Boltzmann constant [W/(m^2 K^4)] (CODATA 2018).
 STEFAN_BOLTZMANN = 5.670374419e-8
 

@@ -50,15 +50,20 @@ def test_waypoints_of_000_table_1():
 
 def test_lateral_logic_reverses_outside_the_deadband():
     logic = LateralLogic(0.0, 0.0, math.pi / 2, EARTH.radius, target=0.0, deadband=20e3, speed_ref=7000.0)
+    state = logic.initial_law_state(1)
     # heading east from (0, 0): positive crossrange is north
     north = _state(lat=30e3 / EARTH.radius)
-    assert logic.sign(north)[0] == 1.0  # banking right brings it back south
+    sign, state = logic.sign(north, state)
+    assert sign[0] == 1.0  # banking right brings it back south
     south = _state(lat=-30e3 / EARTH.radius)
-    assert logic.sign(south)[0] == -1.0 and logic.reversals == 1
+    sign, after = logic.sign(south, state)
+    assert sign[0] == -1.0 and after.reversals[0] == 1
+    assert state.reversals[0] == 0 and logic.reversals == 0  # pure: the old state and the law unchanged
     inside = _state(lat=5e3 / EARTH.radius)
-    assert logic.sign(inside)[0] == -1.0  # inside the band: no reversal
+    assert logic.sign(inside, after)[0][0] == -1.0  # inside the band: no reversal
     one_side = LateralLogic(0.0, 0.0, 0.0, EARTH.radius, max_crossrange=True, side=-1.0)
-    assert one_side.sign(north)[0] == -1.0 and one_side.reversals == 0
+    sign, kept = one_side.sign(north, one_side.initial_law_state(1))
+    assert sign[0] == -1.0 and kept.reversals[0] == 0
 
 
 def test_trimmed_guidance_sets_the_trimming_control():
@@ -125,23 +130,35 @@ def test_drag_tracking_holds_zero_roll_until_the_pull_out_then_tracks():
         rotation_rate=EARTH.rotation_rate,
     )
     q_of = lambda a_d: a_d * 7000.0 / (20.0 * 0.5)  # noqa: E731
+    ls = law.initial_law_state(1)
+
+    def fly(s):
+        """the law's bank, carrying its law state as the integrator does"""
+        nonlocal ls
+        c, ls = law.command(s, ls)
+        return float(c.bank[0])
+
     # thin air: below 0.05 g the roll is zero, whatever the drag error
-    assert float(law(_entry_state(0.0, 7500.0, -1.5, q_of(0.1))).bank[0]) == 0.0
+    assert fly(_entry_state(0.0, 7500.0, -1.5, q_of(0.1))) == 0.0
     # 0.3 g of drag but still sinking at γ = −1°: the pull-out is not over, roll still zero
-    assert float(law(_entry_state(100.0, 7450.0, -1.0, q_of(3.0))).bank[0]) == 0.0
+    assert fly(_entry_state(100.0, 7450.0, -1.0, q_of(3.0))) == 0.0
+    assert not ls.tracking[0]
     # sink arrested (ḣ ≥ ḣ_ref): tracking from now on, latched even if it sinks again
     s = _entry_state(150.0, 6500.0, 0.0, q_of(3.0))
-    bank = float(law(s).bank[0])
+    bank = fly(s)
+    assert ls.tracking[0]
     g_eff = glide_gravity(EARTH.mu, s.radius, 6500.0, 0.0, 0.9, EARTH.rotation_rate)[0]
     hdot_ref = -law.scale_height * 2.0 * 3.0 / 6500.0  # flat profile, decelerating at a_ref
     # on the reference drag: (L/D)_v = g_eff / a_ref less the damping of the level flight's ḣ − ḣ_ref
     assert math.cos(bank) == pytest.approx(g_eff / 3.0 - law.k_hdot * (0.0 - hdot_ref), rel=1e-9)
     # too little drag, sinking a little faster than the reference: tracking rolls the lift down
     later = _entry_state(200.0, 6400.0, -0.1, q_of(1.0))
-    assert float(law(later).bank[0]) > math.pi / 2
+    assert fly(later) > math.pi / 2
     fresh = DragTracking(vehicle, law.reference_speed, law.reference_drag, ConstantAttitude(0.7))
-    assert float(fresh(later).bank[0]) == 0.0  # never pulled out: still the zero-roll phase
+    c, _ = fresh.command(later, fresh.initial_law_state(1))
+    assert float(c.bank[0]) == 0.0  # never pulled out: still the zero-roll phase
     # below the reference's lowest speed: wings level
-    assert float(law(_entry_state(2000.0, 1400.0, -3.0, q_of(4.0))).bank[0]) == 0.0
-    # a new pass (time 0) starts over in the pre-entry phase
-    assert float(law(_entry_state(0.0, 7450.0, -1.0, q_of(3.0))).bank[0]) == 0.0
+    assert fly(_entry_state(2000.0, 1400.0, -3.0, q_of(4.0))) == 0.0
+    # a new pass starts from the law's initial state, in the pre-entry phase
+    c, _ = law.command(_entry_state(0.0, 7450.0, -1.0, q_of(3.0)), law.initial_law_state(1))
+    assert float(c.bank[0]) == 0.0

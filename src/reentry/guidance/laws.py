@@ -1,4 +1,10 @@
-"""Guidance and control laws.
+"""Guidance and control laws, pure functions of the flight state and an explicit law state.
+
+Every law is a :class:`~reentry.trajectory.law.GuidanceLaw`: ``initial_law_state(n)`` gives its state for
+a batch of n trajectories and ``command(state, law_state) -> (Controls, new_law_state)`` mutates nothing;
+the integrator carries the law state (advanced once per accepted step). The laws without state
+(:class:`ConstantAttitude`, :class:`Schedule`, and :class:`TrimmedGuidance` around one) are also plain
+callables ``law(state) -> Controls``.
 
 - :class:`ConstantAttitude`: fixed α and bank (002 §6, 000 §3.5 constant bank).
 - :class:`Schedule`: α and bank interpolated on speed, Mach or altitude (000 Table 1 waypoints, 003 Fig. 2).
@@ -15,7 +21,9 @@
   from :class:`LateralLogic` (roll reversals in a crossrange dead-band, or all one side for maximum
   crossrange).
 - :class:`TrimmedGuidance`: adds the control deflection that trims C_m about the centre of mass, from an
-  aerodynamic database (001 elevon trim, 002 fin settings), flagging where no trim exists.
+  aerodynamic database (001 elevon trim, 002 fin settings), flagging where no trim exists. The
+  deflection is in the database's control unit, which its name states (``elevon_deg``: degrees, a
+  vehicle-family parameter); see :class:`~reentry.trajectory.Controls`.
 """
 
 from __future__ import annotations
@@ -26,19 +34,28 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from reentry.aero.trim import cm_about
 from reentry.constants import G0
-from reentry.planet import glide_gravity
-from reentry.trajectory.simulate import Controls, FlightState
-from reentry.trajectory.vehicle import VehicleModel
+from reentry.planet import downrange_crossrange, glide_gravity
+from reentry.trajectory import Controls, FlightState, VehicleModel, as_law
 
 FloatArray = NDArray[np.float64]
 
 
+class _Stateless:
+    """A law of the flight state alone: its law state is ``()``."""
+
+    def initial_law_state(self, n: int) -> tuple:
+        return ()
+
+    def command(self, s: FlightState, law_state: tuple) -> tuple[Controls, tuple]:
+        return self(s), law_state
+
+
 @dataclass(frozen=True)
-class ConstantAttitude:
+class ConstantAttitude(_Stateless):
     """Fixed α, bank [rad], throttle and deflections."""
 
-    stateless = True  # depends on the current state only: evaluated in one call along a trajectory
     alpha: float
     bank: float = 0.0
     throttle: float = 0.0
@@ -49,10 +66,9 @@ class ConstantAttitude:
 
 
 @dataclass(frozen=True)
-class Schedule:
+class Schedule(_Stateless):
     """α(x), bank(x) piecewise linear in x = speed [m/s], Mach or altitude [m] (held beyond the ends)."""
 
-    stateless = True
     variable: str
     points: tuple[float, ...]
     alpha: tuple[float, ...]
@@ -87,12 +103,22 @@ def waypoints_000(alpha_hypersonic_deg: float = 40.0, bank_deg: float = 0.0) -> 
     )
 
 
-@dataclass
+@dataclass(frozen=True)
+class LateralState:
+    """Bank side (±1) and number of roll reversals so far, arrays over the batch."""
+
+    side: FloatArray
+    reversals: NDArray[np.int64]
+
+
+@dataclass(frozen=True)
 class LateralLogic:
     """Bank-sign logic: reverse when the crossrange error leaves a dead-band that narrows as speed falls
     (half-width ``deadband`` [m] at ``speed_ref`` scaled by V / speed_ref), or keep one side
     (``max_crossrange``: all reversals one side). ``target`` crossrange [m] is relative to the initial plane
-    (positive left, as :func:`reentry.planet.downrange_crossrange`)."""
+    (positive left, as :func:`reentry.planet.downrange_crossrange`). ``side`` and ``reversals`` are the
+    initial bank side and count; their current values are the law state (:class:`LateralState`), one per
+    trajectory of the batch."""
 
     lon0: float
     lat0: float
@@ -105,30 +131,45 @@ class LateralLogic:
     side: float = 1.0
     reversals: int = 0
 
-    def sign(self, s: FlightState) -> FloatArray:
-        if self.max_crossrange:
-            return np.full(np.shape(s.speed), self.side)
-        from reentry.planet import downrange_crossrange
+    def initial_law_state(self, n: int) -> LateralState:
+        return LateralState(np.full(n, float(self.side)), np.full(n, int(self.reversals), np.int64))
 
+    def sign(self, s: FlightState, law_state: LateralState) -> tuple[FloatArray, LateralState]:
+        """Bank sign for the state and the new law state."""
+        if self.max_crossrange:
+            return np.broadcast_to(law_state.side, np.shape(s.speed)).astype(float), law_state
         _, cross = downrange_crossrange(
             self.lon0, self.lat0, self.heading0, s.longitude, s.latitude, self.radius
         )
-        err = float(np.mean(cross)) - self.target
-        band = self.deadband * float(np.mean(s.speed)) / self.speed_ref
+        err = cross - self.target
+        band = self.deadband * np.asarray(s.speed, float) / self.speed_ref
+        side = law_state.side
         # bank right (sign +1) decreases crossrange; reverse when the error grows past the band
-        if err > band and self.side < 0:
-            self.side, self.reversals = 1.0, self.reversals + 1
-        elif err < -band and self.side > 0:
-            self.side, self.reversals = -1.0, self.reversals + 1
-        return np.full(np.shape(s.speed), self.side)
+        to_right = (err > band) & (side < 0)
+        to_left = (err < -band) & (side > 0)
+        new_side = np.where(to_right, 1.0, np.where(to_left, -1.0, side))
+        reversals = law_state.reversals + (to_right | to_left)
+        new = LateralState(new_side, reversals)
+        return np.broadcast_to(new_side, np.shape(s.speed)).astype(float), new
 
 
-@dataclass
+@dataclass(frozen=True)
+class DragTrackingState:
+    """Per trajectory: whether the pull-out is over and the drag is tracked (latched), the lateral
+    logic's state and the α reference law's state."""
+
+    tracking: NDArray[np.bool_]
+    lateral: LateralState | None
+    reference: object
+
+
+@dataclass(frozen=True)
 class DragTracking:
     """003 §6(c) drag-acceleration tracking (see the module docstring).
 
-    reference: (speed [m/s], drag acceleration [m/s^2]) table, speed increasing; alpha_ref: callable
-    state -> α_ref [rad] (e.g. a :class:`Schedule`) ; vehicle: its aerodynamics give L/D and the sensed drag.
+    reference: (speed [m/s], drag acceleration [m/s^2]) table, speed increasing; alpha_ref: a law or a
+    callable state -> Controls giving α_ref [rad] (e.g. a :class:`Schedule`); vehicle: its aerodynamics
+    give L/D and the sensed drag.
     """
 
     vehicle: VehicleModel
@@ -148,22 +189,26 @@ class DragTracking:
     reached this [m/s²] and the sink rate has come up to the reference's (ḣ ≥ ḣ_ref); from then on the
     drag is tracked. Before that the air cannot give the forces to follow the reference (003 §7(a)), and
     near orbital speed, where the reference L/D g_eff/a_ref is small or negative, the tracking law would
-    roll the lift down and deepen the plunge into the pull-out. Latched per trajectory of the batch; a
-    pass at time 0 starts over."""
-    _tracking: NDArray[np.bool_] | None = field(default=None, init=False, repr=False)
-    _log_slope: FloatArray = field(init=False, repr=False)
+    roll the lift down and deepen the plunge into the pull-out. Latched per trajectory of the batch, in
+    the law state (:class:`DragTrackingState`)."""
+    _log_slope: FloatArray = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         # d ln a_ref / dV on the reference's own speeds, once (the law is called at every step)
-        self._log_slope = np.gradient(np.log(self.reference_drag), self.reference_speed)
+        slope = np.gradient(np.log(self.reference_drag), self.reference_speed)
+        object.__setattr__(self, "_log_slope", slope)
 
     def reference(self, speed: ArrayLike) -> tuple[FloatArray, FloatArray]:
         v = np.asarray(speed, float)
         a = np.interp(v, self.reference_speed, self.reference_drag)
         return a, np.interp(v, self.reference_speed, self._log_slope)
 
-    def __call__(self, s: FlightState) -> Controls:
-        base = self.alpha_ref(s)
+    def initial_law_state(self, n: int) -> DragTrackingState:
+        lateral = self.lateral.initial_law_state(n) if self.lateral is not None else None
+        return DragTrackingState(np.zeros(n, bool), lateral, as_law(self.alpha_ref).initial_law_state(n))
+
+    def command(self, s: FlightState, law_state: DragTrackingState) -> tuple[Controls, DragTrackingState]:
+        base, ref_state = as_law(self.alpha_ref).command(s, law_state.reference)
         alpha0 = np.asarray(base.alpha, float)
         cl, cd, _ = self.vehicle.aero(s.mach, alpha0, dict(base.deflections))
         qs_m = s.dynamic_pressure * self.vehicle.reference_area / s.mass
@@ -179,14 +224,14 @@ class DragTracking:
         ldv_cmd = ldv_ref + self.k_d * (a_d - a_ref) - self.k_hdot * (hdot - hdot_ref)
         alpha = alpha0 + self.k_alpha * (a_d - a_ref)
         ratio = np.clip(ldv_cmd / np.where(ld > 0, ld, 1e-9), -1.0, 1.0)
-        captured = (a_d >= self.entry_drag) & (hdot >= hdot_ref)
-        if self._tracking is None or s.time <= 0.0 or self._tracking.shape != captured.shape:
-            self._tracking = np.zeros(captured.shape, bool)
-        self._tracking = self._tracking | captured
-        bank = np.where(self._tracking & (s.speed >= self.reference_speed[0]), np.arccos(ratio), 0.0)
+        tracking = law_state.tracking | ((a_d >= self.entry_drag) & (hdot >= hdot_ref))
+        bank = np.where(tracking & (s.speed >= self.reference_speed[0]), np.arccos(ratio), 0.0)
+        lateral = law_state.lateral
         if self.lateral is not None:
-            bank = bank * self.lateral.sign(s)
-        return Controls(alpha, bank, base.throttle, dict(base.deflections))
+            sign, lateral = self.lateral.sign(s, lateral)
+            bank = bank * sign
+        new = DragTrackingState(tracking, lateral, ref_state)
+        return Controls(alpha, bank, base.throttle, dict(base.deflections)), new
 
 
 @dataclass(frozen=True)
@@ -204,10 +249,19 @@ class TrimmedGuidance:
     others: Mapping[str, float] = field(default_factory=dict)
     samples: int = 161
 
-    def __call__(self, s: FlightState) -> Controls:
-        from reentry.aero.trim import cm_about
+    def initial_law_state(self, n: int):
+        return as_law(self.inner).initial_law_state(n)
 
-        c = self.inner(s)
+    def command(self, s: FlightState, law_state) -> tuple[Controls, object]:
+        c, new = as_law(self.inner).command(s, law_state)
+        return self.trim(s, c), new
+
+    def __call__(self, s: FlightState) -> Controls:
+        """Trimmed controls of a stateless inner law."""
+        return self.trim(s, self.inner(s))
+
+    def trim(self, s: FlightState, c: Controls) -> Controls:
+        """``c`` with the trimming value of ``control`` (in the database's unit) and the flag."""
         db = self.database
         values = np.asarray(db.dataset[self.control].values, float)
         fine = np.linspace(values[0], values[-1], self.samples)

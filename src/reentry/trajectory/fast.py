@@ -1,7 +1,8 @@
 """Compiled fast path (numba) for the common entry case: table or constant aerodynamics, constant or
-scheduled α and bank, a tabulated atmosphere, point-mass or J2 gravity, rotating planet; fixed-step RK4
-with the stop events of :func:`~reentry.trajectory.simulate.simulate`. Same equations as
-:mod:`.eom`; the result is the same :class:`~reentry.trajectory.result.Trajectory`.
+scheduled α and bank, a tabulated atmosphere, point-mass or J2 gravity, rotating planet. The RK4 step
+(:func:`.integrate.rk4_step`) and the stop functions (:mod:`.events`) are the shared definitions,
+compiled from the same source; the right-hand side is a compiled copy of :mod:`.eom`'s, checked against
+it on random states by a test. The result is the same :class:`~reentry.trajectory.result.Trajectory`.
 
 Used for optimization loops and the performance target (one entry from orbital speed in a few ms).
 """
@@ -14,12 +15,15 @@ import numpy as np
 from numba import njit, prange
 
 from reentry.atmosphere import US76_ATMOSPHERE
-from reentry.config.schema import EntryState
+from reentry.constants import G0, SUTTON_GRAVES_EARTH
 from reentry.planet import EARTH, Planet
-from reentry.trajectory.simulate import AeroForces, SimulationOptions, StopConditions
+from reentry.trajectory.dynamics import SphericalRotating
+from reentry.trajectory.events import STOP_REASONS, StopConditions, crossed, crossing_weight, stop_values
+from reentry.trajectory.integrate import rk4_step_for
+from reentry.trajectory.result import Trajectory, build_trajectory
+from reentry.trajectory.state import Controls, EntryState
+from reentry.trajectory.system import FlightSystem
 from reentry.trajectory.vehicle import ConstantAero, TableAero, VehicleModel
-
-_STOPS = ("time limit", "altitude floor", "skip-out", "speed threshold", "Mach threshold")
 
 
 @njit(cache=True)
@@ -60,175 +64,137 @@ def _air(h, h0, dh, log_rho, sound):
 
 
 @njit(cache=True)
-def _rhs(y, out, p, atm, aero, law, fac=(1.0, 1.0, 1.0)):
-    mu, rad, j2, omega, s_ref, gravity_j2 = p
-    h0, dh, log_rho, sound = atm
-    am, aa, cl_t, cd_t = aero
-    var, pts, al, bk = law
-    r, lat, v, gam, psi, m = y[0], y[2], y[3], y[4], y[5], y[6]
-    h = r - rad
-    rho, a = _air(h, h0, dh, log_rho, sound)
-    rho *= fac[0]
-    mach = v / a
-    x = v if var == 0 else (mach if var == 1 else h)
-    alpha = _interp1(x, pts, al)
-    bank = _interp1(x, pts, bk)
-    cl = _bilinear(mach, alpha, am, aa, cl_t)
-    cd = _bilinear(mach, alpha, am, aa, cd_t)
-    qs_m = 0.5 * rho * v * v * s_ref / m
-    lift, drag = fac[1] * cl * qs_m, fac[2] * cd * qs_m
+def _gravity(r, lat, mu, rad, j2):
+    """compiled copy of :func:`.eom.gravity_components` (inward radial, northward)"""
     g = mu / (r * r)
-    sl, cl_ = math.sin(lat), math.cos(lat)
-    g_r, g_n = g, 0.0
-    if gravity_j2:
-        k = j2 * (rad / r) ** 2
-        g_r = g * (1.0 - 1.5 * k * (3.0 * sl * sl - 1.0))
-        g_n = -3.0 * g * k * sl * cl_
+    if j2 == 0.0:
+        return g, 0.0
+    k = j2 * (rad / r) ** 2
+    s = math.sin(lat)
+    return g * (1.0 - 1.5 * k * (3.0 * s * s - 1.0)), -3.0 * g * k * s * math.cos(lat)
+
+
+@njit(cache=True)
+def _eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omega):
+    """compiled copy of :func:`.eom.spherical_derivatives` (checked against it by a test)"""
+    r, lat, v, gam, psi = y[0], y[2], y[3], y[4], y[5]
     sg, cg = math.sin(gam), math.cos(gam)
     sp, cp = math.sin(psi), math.cos(psi)
+    sl, cl = math.sin(lat), math.cos(lat)
+    sb, cb = math.sin(bank), math.cos(bank)
+    lift_t = lift + thrust * math.sin(alpha)
+    w2 = omega * omega
+    out = np.empty(7)
     out[0] = v * sg
-    out[1] = v * cg * sp / (r * cl_)
+    out[1] = v * cg * sp / (r * cl)
     out[2] = v * cg * cp / r
-    out[3] = -drag - g_r * sg + g_n * cg * cp + omega * omega * r * cl_ * (sg * cl_ - cg * sl * cp)
-    vg = (
-        lift * math.cos(bank)
-        - g_r * cg
-        - g_n * sg * cp
-        + v * v * cg / r
-        + 2.0 * omega * v * cl_ * sp
-        + omega * omega * r * cl_ * (cg * cl_ + sg * cp * sl)
-    )
+    dv = thrust * math.cos(alpha) - drag + (-g_r * sg + g_n * cg * cp)
+    out[3] = dv + w2 * r * cl * (sg * cl - cg * sl * cp)
+    vg = lift_t * cb - side * sb + (-g_r * cg - g_n * sg * cp) + v * v * cg / r + 2.0 * omega * v * cl * sp
+    vg = vg + w2 * r * cl * (cg * cl + sg * cp * sl)
     out[4] = vg / v
-    vcp = (
-        lift * math.sin(bank)
-        - g_n * sp
-        + v * v * cg * cg * sp * math.tan(lat) / r
-        - 2.0 * omega * v * cg * (math.tan(gam) * cp * cl_ - sl)
-        + omega * omega * r * sp * sl * cl_
-    )
+    vcp = lift_t * sb + side * cb - g_n * sp + v * v * cg * cg * sp * math.tan(lat) / r
+    vcp = vcp - 2.0 * omega * v * cg * (math.tan(gam) * cp * cl - sl) + w2 * r * sp * sl * cl
     out[5] = vcp / (v * cg)
-    out[6] = 0.0
-    out[7] = math.sqrt(lift * lift + drag * drag) / 9.80665  # load factor [g]
-    out[8] = 0.5 * rho * v * v  # dynamic pressure
-    out[9] = rho
-    return mach
+    out[6] = -mdot
+    return out
 
 
 @njit(cache=True)
-def _stops(y, mach, rad, alt_min, skip_alt, speed_min, mach_min, out):
-    h = y[0] - rad
-    out[0] = h - alt_min
-    out[1] = skip_alt - h
-    out[2] = y[3] - speed_min if speed_min > 0 else 1.0
-    out[3] = mach - mach_min if mach_min > 0 else 1.0
+def _aero_forces(y, alpha, p, atm, aero, fac):
+    """(lift, drag) specific forces [m/s^2], density [kg/m^3] and Mach at the state, α held"""
+    rad, s_ref = p[1], p[4]
+    h0, dh, log_rho, sound = atm
+    am, aa, cl_t, cd_t = aero
+    v, m = y[3], y[6]
+    rho, a = _air(y[0] - rad, h0, dh, log_rho, sound)
+    rho *= fac[0]
+    mach = v / a
+    qs_m = 0.5 * rho * v * v * s_ref / m
+    lift = fac[1] * _bilinear(mach, alpha, am, aa, cl_t) * qs_m
+    drag = fac[2] * _bilinear(mach, alpha, am, aa, cd_t) * qs_m
+    return lift, drag, rho, mach
 
 
 @njit(cache=True)
-def _integrate(y0, dt, t_max, p, atm, aero, law, stops):
-    alt_min, skip_alt, speed_min, mach_min = stops
-    n_max = int(t_max / dt) + 2
-    ts = np.empty(n_max)
-    ys = np.empty((7, n_max))
+def _stage(t, y, args):
+    """dy/dt with (α, σ) held: the RK4 stage of the compiled path"""
+    p, atm, aero, alpha, bank, fac = args
+    mu, rad, j2, omega = p[0], p[1], p[2], p[3]
+    lift, drag, _, _ = _aero_forces(y, alpha, p, atm, aero, fac)
+    g_r, g_n = _gravity(y[0], y[2], mu, rad, j2)
+    return _eom(y, lift, drag, 0.0, 0.0, 0.0, alpha, bank, g_r, g_n, omega)
+
+
+@njit(cache=True)
+def _command(y, mach, rad, law):
+    """α, σ of the constant or scheduled law at the state"""
+    var, pts, al, bk = law
+    x = y[3] if var == 0 else (mach if var == 1 else y[0] - rad)
+    return _interp1(x, pts, al), _interp1(x, pts, bk)
+
+
+_rk4_step = njit(cache=True)(rk4_step_for(_stage))
+_stop_values = njit(cache=True)(stop_values)
+_crossed = njit(cache=True)(crossed)
+_crossing_weight = njit(cache=True)(crossing_weight)
+
+
+@njit(cache=True)
+def _fly_one(y0, dt, t_max, p, atm, aero, law, limits, fac, heat_k, nose_radius, record):
+    """One trajectory by the shared RK4 step and stops (as :func:`.integrate.fly_rk4`): the law commanded
+    once per step and held. Returns peaks (g, q, Sutton–Graves heat flux), end time, state and stop code,
+    and, if ``record``, every step's start and the end point with the held (α, σ)."""
+    alt_min, skip_alt, speed_min, mach_min = limits
+    n_rec = int(t_max / dt) + 2 if record else 1
+    ts, ys, ctl = np.empty(n_rec), np.empty((7, n_rec)), np.empty((2, n_rec))
     y = y0.copy()
-    k1, k2, k3, k4, tmp = np.empty(10), np.empty(10), np.empty(10), np.empty(10), np.empty(7)
-    g_old, g_new = np.empty(4), np.empty(4)
-    mach = _rhs(y, k1, p, atm, aero, law)
-    _stops(y, mach, p[1], alt_min, skip_alt, speed_min, mach_min, g_old)
-    t = 0.0
-    ts[0] = t
-    ys[:, 0] = y
-    n = 1
-    reason = 0
-    while t < t_max - 1e-12:
-        h = min(dt, t_max - t)
-        _rhs(y, k1, p, atm, aero, law)
-        for i in range(7):
-            tmp[i] = y[i] + 0.5 * h * k1[i]
-        _rhs(tmp, k2, p, atm, aero, law)
-        for i in range(7):
-            tmp[i] = y[i] + 0.5 * h * k2[i]
-        _rhs(tmp, k3, p, atm, aero, law)
-        for i in range(7):
-            tmp[i] = y[i] + h * k3[i]
-        _rhs(tmp, k4, p, atm, aero, law)
-        for i in range(7):
-            tmp[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-        mach = _rhs(tmp, k1, p, atm, aero, law)
-        _stops(tmp, mach, p[1], alt_min, skip_alt, speed_min, mach_min, g_new)
-        hit = -1
-        for j in range(4):
-            if g_old[j] > 0.0 and g_new[j] <= 0.0:
-                hit = j
-                break
-        if hit >= 0:
-            w = g_old[hit] / (g_old[hit] - g_new[hit])
-            ts[n] = t + w * h
-            for i in range(7):
-                ys[i, n] = y[i] + w * (tmp[i] - y[i])
-            return ts[: n + 1], ys[:, : n + 1], hit + 1
-        for j in range(4):
-            g_old[j] = g_new[j]
-        t += h
-        for i in range(7):
-            y[i] = tmp[i]
-        ts[n] = t
-        ys[:, n] = y
-        n += 1
-    return ts[:n], ys[:, :n], reason
-
-
-@njit(cache=True)
-def _summary_one(y0, dt, t_max, p, atm, aero, law, stops, fac, nose_radius):
-    """Integrate one trajectory keeping only peaks (g, q, Sutton–Graves heat flux) and the end state."""
-    alt_min, skip_alt, speed_min, mach_min = stops
-    y = y0.copy()
-    k1, k2, k3, k4, tmp = np.empty(10), np.empty(10), np.empty(10), np.empty(10), np.empty(7)
-    g_old, g_new = np.empty(4), np.empty(4)
-    mach = _rhs(y, k1, p, atm, aero, law, fac)
-    _stops(y, mach, p[1], alt_min, skip_alt, speed_min, mach_min, g_old)
+    lift, drag, rho, mach = _aero_forces(y, 0.0, p, atm, aero, fac)
+    g_old = _stop_values(y[0] - p[1], y[3], mach, alt_min, skip_alt, speed_min, mach_min)
     peak_g, peak_q, peak_h = 0.0, 0.0, 0.0
-    t = 0.0
+    t, n, code = 0.0, 0, 0
+    alpha, bank = 0.0, 0.0
     while t < t_max - 1e-12:
         h = min(dt, t_max - t)
-        _rhs(y, k1, p, atm, aero, law, fac)
-        peak_g = max(peak_g, k1[7])
-        peak_q = max(peak_q, k1[8])
+        alpha, bank = _command(y, mach, p[1], law)
+        args = (p, atm, aero, alpha, bank, fac)
+        k1 = _stage(t, y, args)
+        lift, drag, rho, mach = _aero_forces(y, alpha, p, atm, aero, fac)
+        peak_g = max(peak_g, math.sqrt(lift * lift + drag * drag) / G0)
+        peak_q = max(peak_q, 0.5 * rho * y[3] * y[3])
         if nose_radius > 0:
-            peak_h = max(peak_h, 1.7415e-4 * math.sqrt(k1[9] / nose_radius) * y[3] ** 3)
-        for i in range(7):
-            tmp[i] = y[i] + 0.5 * h * k1[i]
-        _rhs(tmp, k2, p, atm, aero, law, fac)
-        for i in range(7):
-            tmp[i] = y[i] + 0.5 * h * k2[i]
-        _rhs(tmp, k3, p, atm, aero, law, fac)
-        for i in range(7):
-            tmp[i] = y[i] + h * k3[i]
-        _rhs(tmp, k4, p, atm, aero, law, fac)
-        for i in range(7):
-            tmp[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-        mach = _rhs(tmp, k1, p, atm, aero, law, fac)
-        _stops(tmp, mach, p[1], alt_min, skip_alt, speed_min, mach_min, g_new)
+            peak_h = max(peak_h, heat_k * math.sqrt(rho / nose_radius) * y[3] ** 3)
+        if record:
+            ts[n], ys[:, n], ctl[0, n], ctl[1, n] = t, y, alpha, bank
+            n += 1
+        y_new = _rk4_step(t, y, h, args, k1)
+        _, _, _, mach = _aero_forces(y_new, 0.0, p, atm, aero, fac)
+        g_new = _stop_values(y_new[0] - p[1], y_new[3], mach, alt_min, skip_alt, speed_min, mach_min)
         for j in range(4):
-            if g_old[j] > 0.0 and g_new[j] <= 0.0:
-                w = g_old[j] / (g_old[j] - g_new[j])
-                for i in range(7):
-                    y[i] = y[i] + w * (tmp[i] - y[i])
-                return peak_g, peak_q, peak_h, t + w * h, y, j + 1
-            g_old[j] = g_new[j]
+            if _crossed(g_old[j], g_new[j]):
+                w = _crossing_weight(g_old[j], g_new[j])
+                y = y + w * (y_new - y)
+                t, code = t + w * h, j + 1
+                break
+        if code:
+            break
+        g_old = g_new
         t += h
-        for i in range(7):
-            y[i] = tmp[i]
-    return peak_g, peak_q, peak_h, t, y, 0
+        y = y_new
+    if record:
+        ts[n], ys[:, n], ctl[0, n], ctl[1, n] = t, y, alpha, bank
+        n += 1
+    return peak_g, peak_q, peak_h, t, y, code, ts[:n], ys[:, :n], ctl[:, :n]
 
 
 @njit(cache=True, parallel=True)
-def _batch(y0s, dt, t_max, p, atm, aero, law, stops, facs, nose_radius):
+def _batch(y0s, dt, t_max, p, atm, aero, law, limits, facs, heat_k, nose_radius):
     n = y0s.shape[1]
     out = np.empty((11, n))
     for k in prange(n):
         fac = (facs[0, k], facs[1, k], facs[2, k])
-        g, q, hf, te, y, code = _summary_one(
-            y0s[:, k].copy(), dt, t_max, p, atm, aero, law, stops, fac, nose_radius
+        g, q, hf, te, y, code, _, _, _ = _fly_one(
+            y0s[:, k].copy(), dt, t_max, p, atm, aero, law, limits, fac, heat_k, nose_radius, False
         )
         out[0, k], out[1, k], out[2, k], out[3, k] = g, q, hf, te
         out[4:, k] = y
@@ -236,55 +202,82 @@ def _batch(y0s, dt, t_max, p, atm, aero, law, stops, facs, nose_radius):
     return out
 
 
-def compiled_inputs(vehicle, initial, law, planet, atmosphere, stop, gravity, rotation, tables=None):
-    """The arrays the compiled integrator takes; TypeError when the model is not one it handles."""
-    from reentry.trajectory.simulate import initial_vector
-
+def _law_table(law):
+    """(variable code, points, α, σ) of a constant or scheduled law; TypeError for any other."""
+    if getattr(law, "deflections", None):
+        raise TypeError("the compiled path takes constant-attitude or schedule guidance without deflections")
     if hasattr(law, "points"):
         code = {"speed": 0, "mach": 1, "altitude": 2}[law.variable]
         bank = law.bank if law.bank is not None else (0.0,) * len(law.points)
         pts = np.asarray(law.points, float)
         if pts.size == 1:
-            guidance = (
+            return (
                 code,
                 np.array([pts[0], pts[0] + 1.0]),
                 np.array(tuple(law.alpha) * 2, float),
                 np.array(tuple(bank) * 2, float),
             )
-        else:
-            guidance = (code, pts, np.asarray(law.alpha, float), np.asarray(bank, float))
-    elif hasattr(law, "alpha") and hasattr(law, "bank") and not getattr(law, "deflections", None):
-        guidance = (
-            0,
-            np.array([0.0, 1.0]),
-            np.array([law.alpha] * 2, float),
-            np.array([law.bank] * 2, float),
-        )
-    else:
-        raise TypeError("the compiled path takes constant-attitude or schedule guidance")
-    aero = vehicle.aero
+        return code, pts, np.asarray(law.alpha, float), np.asarray(bank, float)
+    if hasattr(law, "alpha") and hasattr(law, "bank") and not hasattr(law, "inner"):
+        return 0, np.array([0.0, 1.0]), np.array([law.alpha] * 2, float), np.array([law.bank] * 2, float)
+    raise TypeError("the compiled path takes constant-attitude or schedule guidance")
+
+
+def _aero_table(aero):
     if isinstance(aero, ConstantAero):
-        table = (
+        return (
             np.array([0.0, 100.0]),
             np.array([-np.pi, np.pi]),
             np.full((2, 2), aero.CL),
             np.full((2, 2), aero.CD),
         )
-    elif isinstance(aero, TableAero):
-        table = (
+    if isinstance(aero, TableAero):
+        return (
             np.asarray(aero.mach, float),
             np.asarray(aero.alpha, float),
             np.asarray(aero.CL, float).reshape(len(aero.mach), len(aero.alpha)),
             np.asarray(aero.CD, float).reshape(len(aero.mach), len(aero.alpha)),
         )
-    else:
-        raise TypeError("the compiled path takes ConstantAero or TableAero aerodynamics")
+    raise TypeError("the compiled path takes ConstantAero or TableAero aerodynamics")
+
+
+def compiled_inputs(vehicle, initial, law, planet, atmosphere, stop, gravity, rotation, tables=None):
+    """(y0, planet parameters, atmosphere table, aero table, law table, stop limits, Ω) for the compiled
+    integrator; TypeError when the model is not one it handles."""
+    if vehicle.propulsion is not None:
+        raise TypeError("the compiled path takes unpowered vehicles")
+    guidance = _law_table(law)
+    table = _aero_table(vehicle.aero)
+    dyn = SphericalRotating.of(planet, gravity, rotation)
     atm = tables if tables is not None else atmosphere_table(atmosphere)
-    omega = planet.rotation_rate if rotation else 0.0
-    p = (planet.mu, planet.radius, planet.j2, omega, vehicle.reference_area, gravity == "j2")
-    skip = stop.skip_out_altitude if stop.skip_out_altitude is not None else initial.altitude + 1.0
-    stops = (stop.altitude_min, skip, stop.speed_min or -1.0, stop.mach_min or -1.0)
-    return initial_vector(initial, vehicle.mass, planet), p, atm, table, guidance, stops, omega
+    p = (dyn.mu, dyn.radius, dyn.j2, dyn.omega, float(vehicle.reference_area))
+    limits = stop.limits(initial.altitude)
+    return dyn.initial(initial, vehicle.mass), p, atm, table, guidance, limits, dyn.omega
+
+
+def compiled_batch(vehicle, initial, law, y0s, factors, planet, atmosphere, stop, step, dyn, heating):
+    """Peaks, end times, end states and stop codes of a batch on the compiled path, or None when the
+    model is not one it handles (Sutton–Graves heating or none)."""
+    if stop.user:
+        return None
+    try:
+        _, p, atm, table, law_t, limits, _ = compiled_inputs(
+            vehicle,
+            initial,
+            law,
+            planet,
+            atmosphere,
+            stop,
+            "j2" if dyn.j2 else "point_mass",
+            dyn.omega != 0.0,
+        )
+    except TypeError:
+        return None
+    nose = float(heating.nose_radius) if heating is not None else -1.0
+    k = float(getattr(heating, "k", SUTTON_GRAVES_EARTH))
+    out = _batch(y0s, step, stop.time_max, p, atm, table, law_t, limits, np.stack(factors), k, nose)
+    peak_h = out[2] if heating is not None else np.full(y0s.shape[1], np.nan)
+    return out[0], out[1], peak_h, out[3], out[4:10], out[10].astype(np.int64)
 
 
 def atmosphere_table(atmosphere=US76_ATMOSPHERE, top: float = 300e3, step: float = 50.0):
@@ -305,18 +298,21 @@ def fast_simulate(
     gravity: str = "point_mass",
     rotation: bool = True,
     tables=None,
-):
+) -> Trajectory:
     """Compiled fixed-step entry. ``law``: constant attitude (attributes ``alpha``, ``bank``) or a schedule
     (``variable``, ``points``, ``alpha``, ``bank``), as reentry.guidance's ConstantAttitude and Schedule
     (recognized by their attributes: this layer does not import guidance); ``vehicle.aero``: ConstantAero
-    or TableAero."""
-    from reentry.trajectory.result import build_trajectory
-
+    or TableAero. Records every step's start and the end point with the (α, σ) held over each step; the
+    derived quantities are then evaluated with ``atmosphere`` itself."""
     stop = stop or StopConditions()
-    y0, p, atm, table, guidance, stops, omega = compiled_inputs(
+    if stop.user:
+        raise TypeError("the compiled path takes no user stop events")
+    y0, p, atm, table, law_t, limits, _ = compiled_inputs(
         vehicle, initial, law, planet, atmosphere, stop, gravity, rotation, tables
     )
-    ts, ys, code = _integrate(y0, step, stop.time_max, p, atm, table, guidance, stops)
-    model = AeroForces(vehicle, law, atmosphere, planet)
-    opt = SimulationOptions(method="RK4", step=step, gravity=gravity, rotation=rotation)
-    return build_trajectory(ts, ys, _STOPS[code], model, planet, initial, opt, omega, None)
+    *_, code, ts, ys, ctl = _fly_one(
+        y0, step, stop.time_max, p, atm, table, law_t, limits, (1.0, 1.0, 1.0), 0.0, -1.0, True
+    )
+    system = FlightSystem(SphericalRotating.of(planet, gravity, rotation), vehicle, atmosphere)
+    controls = Controls(ctl[0].copy(), ctl[1].copy(), np.zeros(ts.size))
+    return build_trajectory(ts, ys, controls, STOP_REASONS[code], system, planet, initial)

@@ -11,7 +11,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from reentry.constants import G0
-from reentry.planet import downrange_crossrange
+from reentry.planet import Planet, downrange_crossrange
+from reentry.trajectory.dynamics import Planar
+from reentry.trajectory.state import Controls, EntryState
+from reentry.trajectory.system import FlightSystem, hold
 
 FloatArray = NDArray[np.float64]
 
@@ -24,7 +27,11 @@ class Trajectory:
     Derived: altitude, mach, density, dynamic_pressure, drag_acceleration, lift_acceleration,
     load_factor (total aerodynamic + thrust, in g), load_factor_normal / load_factor_axial (body axes, g),
     lift_to_drag, downrange / crossrange [m] relative to the initial great circle, heat_flux [W/m^2]
-    (NaN without a heating model), controls alpha, bank, throttle and deflections.
+    (NaN without a heating model). Air along the path from the case's atmosphere (names as
+    :class:`~reentry.atmosphere.AtmosphereState`): temperature [K], pressure [Pa], speed_of_sound [m/s],
+    viscosity (dynamic) [Pa s]. Controls as flown (recorded by the integrator, not recomputed): alpha,
+    bank [rad], throttle, and deflections (keyed by control name; see
+    :class:`~reentry.trajectory.state.Controls` for their units).
     """
 
     time: FloatArray
@@ -48,6 +55,10 @@ class Trajectory:
     downrange: FloatArray
     crossrange: FloatArray
     heat_flux: FloatArray
+    temperature: FloatArray
+    pressure: FloatArray
+    speed_of_sound: FloatArray
+    viscosity: FloatArray
     alpha: FloatArray
     bank: FloatArray
     throttle: FloatArray
@@ -75,6 +86,10 @@ class Trajectory:
         "downrange",
         "crossrange",
         "heat_flux",
+        "temperature",
+        "pressure",
+        "speed_of_sound",
+        "viscosity",
         "alpha",
         "bank",
         "throttle",
@@ -143,75 +158,68 @@ class Trajectory:
         return path
 
 
-def build_trajectory(times, ys, reason, model, planet, initial, opt, omega, heating) -> Trajectory:
-    """Evaluate controls, forces and derived quantities along the integrated states."""
+def stack_controls(parts: list[Controls]) -> Controls:
+    """One :class:`Controls` of 1-d arrays from a sequence of controls over consecutive points."""
+
+    def cat(xs):
+        return np.concatenate([np.atleast_1d(np.asarray(x, float)) for x in xs])
+
+    names = list(parts[0].deflections) if parts else []
+    return Controls(
+        cat([c.alpha for c in parts]),
+        cat([c.bank for c in parts]),
+        cat([c.throttle for c in parts]),
+        {k: cat([c.deflections[k] for c in parts]) for k in names},
+    )
+
+
+def build_trajectory(
+    times: FloatArray,
+    ys: FloatArray,
+    controls: Controls,
+    reason: str,
+    system: FlightSystem,
+    planet: Planet,
+    initial: EntryState,
+    heating=None,
+) -> Trajectory:
+    """Air data, forces and derived quantities along integrated states ``ys`` (k, n) flown with the
+    recorded ``controls`` (arrays of length n): one vectorized evaluation, no guidance re-run."""
     n = times.size
-    if opt.planar:
-        x, h, v, gam, m = ys
-        r = planet.radius + h
-        lon = x / planet.radius
-        lat = np.zeros(n)
-        psi = np.full(n, np.pi / 2)
-        down, cross = x, np.zeros(n)
-    else:
-        r, lon, lat, v, gam, psi, m = ys
+    dyn = system.dynamics
+    air = system.air(dyn.altitude(ys))
+    s = system.flight_state(times, ys, air)
+    c = hold(controls, (n,))
+    f, _ = system.forces(s, c)
+    if not isinstance(dyn, Planar):
         down, cross = downrange_crossrange(
-            initial.longitude, initial.latitude, initial.heading, lon, lat, planet.radius
-        )
-    if getattr(model.guidance, "stateless", False):
-        # one vectorized evaluation over all recorded points
-        f, alpha, bank, throttle, defl, state, _ = model.evaluate(0.0, r, lon, lat, v, gam, psi, m)
-        lift, drag, side, thrust = f.lift, f.drag, f.side, f.thrust
-        dens, mach, q = state.density, state.mach, state.dynamic_pressure
-        defl = {k: np.array(np.broadcast_to(val, (n,)), dtype=float) for k, val in defl.items()}
-        heat = np.asarray(heating(state), float) if heating is not None else np.full(n, np.nan)
-        alpha, bank, throttle = (
-            np.array(np.broadcast_to(x, (n,)), dtype=float) for x in (alpha, bank, throttle)
+            initial.longitude, initial.latitude, initial.heading, s.longitude, s.latitude, planet.radius
         )
     else:
-        alpha, bank, throttle = np.empty(n), np.empty(n), np.empty(n)
-        lift, drag, side, thrust, dens, mach, q = (np.empty(n) for _ in range(7))
-        defl = {}
-        heat = np.full(n, np.nan)
-        for i in range(n):
-            f, a, b, th, dfl, state, _ = model.evaluate(
-                float(times[i]),
-                np.array([r[i]]),
-                lon[i],
-                lat[i],
-                np.array([v[i]]),
-                gam[i],
-                psi[i],
-                np.array([m[i]]),
-            )
-            alpha[i], bank[i], throttle[i] = a[0], b[0], th[0]
-            lift[i], drag[i], side[i], thrust[i] = f.lift[0], f.drag[0], f.side[0], f.thrust[0]
-            dens[i], mach[i], q[i] = state.density[0], state.mach[0], state.dynamic_pressure[0]
-            for k, val in dfl.items():
-                defl.setdefault(k, np.empty(n))[i] = val[0]
-            if heating is not None:
-                heat[i] = float(np.asarray(heating(state)).reshape(-1)[0])
+        down, cross = np.array(ys[0], float), np.zeros(n)
+    heat = np.asarray(heating(s), float) if heating is not None else np.full(n, np.nan)
+    alpha = c.alpha
     # body axes: normal N = L cos α + D sin α, axial A = D cos α − L sin α − T
-    normal = lift * np.cos(alpha) + drag * np.sin(alpha)
-    axial = drag * np.cos(alpha) - lift * np.sin(alpha) - thrust
-    total = np.sqrt(normal**2 + axial**2 + side**2)
+    normal = f.lift * np.cos(alpha) + f.drag * np.sin(alpha)
+    axial = f.drag * np.cos(alpha) - f.lift * np.sin(alpha) - f.thrust
+    total = np.sqrt(normal**2 + axial**2 + f.side**2)
     with np.errstate(divide="ignore", invalid="ignore"):
-        ld = np.where(drag > 0, lift / drag, np.nan)
+        ld = np.where(f.drag > 0, f.lift / f.drag, np.nan)
     return Trajectory(
-        time=times,
-        radius=r,
-        longitude=lon,
-        latitude=lat,
-        speed=v,
-        flight_path_angle=gam,
-        heading=psi,
-        mass=m,
-        altitude=r - planet.radius,
-        mach=mach,
-        density=dens,
-        dynamic_pressure=q,
-        drag_acceleration=drag,
-        lift_acceleration=lift,
+        time=np.asarray(times, float),
+        radius=np.asarray(s.radius, float),
+        longitude=np.asarray(s.longitude, float),
+        latitude=np.asarray(s.latitude, float),
+        speed=s.speed,
+        flight_path_angle=s.flight_path_angle,
+        heading=np.asarray(s.heading, float),
+        mass=s.mass,
+        altitude=s.altitude,
+        mach=s.mach,
+        density=s.density,
+        dynamic_pressure=s.dynamic_pressure,
+        drag_acceleration=f.drag,
+        lift_acceleration=f.lift,
         load_factor=total / G0,
         load_factor_normal=normal / G0,
         load_factor_axial=axial / G0,
@@ -219,9 +227,13 @@ def build_trajectory(times, ys, reason, model, planet, initial, opt, omega, heat
         downrange=down,
         crossrange=cross,
         heat_flux=heat,
-        alpha=alpha,
-        bank=bank,
-        throttle=throttle,
-        deflections=defl,
+        temperature=np.array(np.broadcast_to(air.temperature, (n,))),
+        pressure=np.array(np.broadcast_to(air.pressure, (n,))) * system.density_factor,
+        speed_of_sound=np.array(np.broadcast_to(air.speed_of_sound, (n,))),
+        viscosity=np.array(np.broadcast_to(air.viscosity, (n,))),
+        alpha=c.alpha,
+        bank=c.bank,
+        throttle=c.throttle,
+        deflections=dict(c.deflections),
         stop_reason=reason,
     )
