@@ -73,11 +73,22 @@ def test_corridor_fraction_out_of_range(capsys):
     assert "--fraction" in capsys.readouterr().err
 
 
-def test_heating_without_nose_radius(tmp_path, capsys):
-    p = tmp_path / "nor.toml"
-    p.write_text(CASE.read_text().replace("nose_radius_m = 0.35\n", ""))
+def test_heating_nose_radius_is_the_vehicles(tmp_path, capsys):
+    # the nose radius of a mission is refused, with where it belongs
+    p = tmp_path / "mission_rn.toml"
+    p.write_text(
+        CASE.read_text().replace('name = "rescue entry"\n', 'name = "rescue entry"\nnose_radius_m = 0.35\n')
+    )
     assert main(["heating", str(p)]) == 2
-    assert "mission.nose_radius_m" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "mission" in err and "vehicle" in err and len(err.strip().splitlines()) == 1
+    # a geometry without a nose radius (a sharp cone) cannot be heated until one is given
+    cone = tmp_path / "cone.toml"
+    text = CASE.read_text().replace('family = "space_rescue"', 'family = "cone"')
+    cone.write_text(text.replace("mach_min = 2.0", "mach_min = 15.0"))
+    assert main(["heating", str(cone)]) == 2
+    err = capsys.readouterr().err
+    assert "vehicle.nose_radius_m" in err and len(err.strip().splitlines()) == 1
 
 
 def test_heating_with_fixed_temperature_leeward(tmp_path, capsys):
@@ -89,7 +100,7 @@ def test_heating_with_fixed_temperature_leeward(tmp_path, capsys):
     path = _short_case(tmp_path, "leeward_temperature_K = 500.0\n")
     h = run_heating(load_case(path), path.parent)
     held = h.fields["max_surface_temperature_K"] == 500.0
-    assert h.values["fixed_temperature_leeward_panels"] == held.sum() > 0
+    assert h.summary()["fixed_temperature_leeward_panels"] == held.sum() > 0
     # held panels conduct 500 K inwards, so their structure warms above the 300 K start
     assert np.all(h.fields["max_structure_temperature_K"][held] > 300.0)
     assert main(["heating", str(path), "--json"]) == 0

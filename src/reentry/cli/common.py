@@ -54,15 +54,12 @@ def load_vehicle(path: Path):
 def case_mesh(case, source: str, overrides: dict):
     """The mesh of the case's ``[vehicle]`` with ``--set`` overrides; a bad parameter is reported at its
     key path ``vehicle.parameters.<name>`` of the file."""
-    from reentry.cases.build import case_key
-    from reentry.geometry import ReferenceOverride, vehicle_mesh
+    from reentry.cases.build import case_key, reference
+    from reentry.geometry import vehicle_mesh
 
     v = case.vehicle
-    ref = None
-    if v.reference_area_m2 or v.reference_length_m or v.moment_reference_m:
-        ref = ReferenceOverride(v.reference_area_m2, v.reference_length_m, v.moment_reference_m)
     with case_key(source, "vehicle.parameters"):
-        return vehicle_mesh(v.family, {**v.parameters, **overrides}, ref)
+        return vehicle_mesh(v.family, {**v.parameters, **overrides}, reference(v))
 
 
 def parse_overrides(items: list[str]) -> dict[str, bool | int | float]:

@@ -6,7 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
-from reentry.cli.common import UserError, load
+from reentry.cli.common import UserError, add_set, load, parse_overrides
 
 
 def register(sub) -> None:
@@ -16,6 +16,7 @@ def register(sub) -> None:
     si.add_argument("-o", "--output", type=Path, help="trajectory file (.nc netCDF or .csv)")
     si.add_argument("--plots", type=Path, metavar="DIR", help="folder for the standard figures")
     si.add_argument("--json", action="store_true", help="print the summary as JSON")
+    add_set(si, "override a family parameter (repeatable), e.g. --set nose_radius_m=0.5")
 
     mc = sub.add_parser("montecarlo", help="dispersed entries of a case's mission, in lockstep")
     mc.add_argument("case", type=Path, help="case file with [mission.dispersions]")
@@ -32,7 +33,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     from reentry.cases.flight import run_simulation
 
     case = load(args.case)
-    tr = run_simulation(case, args.case.parent, str(args.case))
+    tr = run_simulation(case, args.case.parent, str(args.case), parse_overrides(args.overrides))
     summary = tr.summary()
     if args.output is not None:
         suffix = args.output.suffix.lower()

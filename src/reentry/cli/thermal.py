@@ -6,7 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
-from reentry.cli.common import UserError, load
+from reentry.cli.common import UserError, add_set, load, parse_overrides
 
 
 def register(sub) -> None:
@@ -14,7 +14,7 @@ def register(sub) -> None:
     he = sub.add_parser(
         "heating", help="aeroheating of a case's entry: panel fluxes, TPS temperatures, sizing"
     )
-    he.add_argument("case", type=Path, help="case file with [vehicle], [mission] (nose_radius_m), [thermal]")
+    he.add_argument("case", type=Path, help="case file with [vehicle], [mission] and [thermal] tables")
     he.add_argument("--vtu", type=Path, metavar="FILE.vtu", help="mesh with per-panel heating fields")
     he.add_argument(
         "--plot",
@@ -23,6 +23,7 @@ def register(sub) -> None:
         help="stagnation and cabin temperature histories; the panel fields on the vehicle beside it",
     )
     he.add_argument("--json", action="store_true", help="print the summary as JSON")
+    add_set(he, "override a family parameter (repeatable), e.g. --set nose_radius_m=0.5")
 
     co = sub.add_parser("corridor", help="entry corridor of a case's vehicle along its α(V) schedule")
     co.add_argument("case", type=Path, help="case file with [vehicle], [mission] and [thermal] limits")
@@ -40,8 +41,8 @@ def _cmd_heating(args: argparse.Namespace) -> int:
     case = load(args.case)
     if args.vtu is not None and args.vtu.suffix.lower() != ".vtu":
         raise UserError(f"--vtu {args.vtu}: expected a .vtu file")
-    h = run_heating(case, args.case.parent, str(args.case))
-    summary = dict(h.values)
+    h = run_heating(case, args.case.parent, str(args.case), parse_overrides(args.overrides))
+    summary = h.summary()
     if args.vtu is not None:
         from reentry.geometry.io import write_mesh
 
@@ -49,8 +50,9 @@ def _cmd_heating(args: argparse.Namespace) -> int:
     if args.plot is not None:
         from reentry.report.heating_plot import plot_heating, plot_heating_fields
 
-        summary["plot"] = str(plot_heating(h, args.plot, case.mission.name))
-        summary["field_plots"] = [str(f) for f in plot_heating_fields(h, args.plot, case.mission.name)]
+        name = case.mission.name
+        summary["plot"] = str(plot_heating(h.tps, args.plot, name))
+        summary["field_plots"] = [str(f) for f in plot_heating_fields(h.mesh, h.tps, args.plot, name)]
     if args.json:
         print(json.dumps(summary, indent=2))
         return 0
@@ -72,11 +74,11 @@ def _cmd_corridor(args: argparse.Namespace) -> int:
     c = run_corridor(case, args.case.parent, str(args.case))
     closed = c.infeasible_speeds
     summary = {
-        "boundaries": list(c.drag),
+        "boundaries": [b.label for b in c.drag],
         "speed_range_m_s": [float(c.speed[0]), float(c.speed[-1])],
         "feasible_fraction": float(c.feasible.mean()),
         "infeasible_speed_range_m_s": [float(closed.min()), float(closed.max())] if closed.size else None,
-        "limiting_boundaries": sorted(set(c.limiting)),
+        "limiting_boundaries": sorted({b.label for b in c.limiting}),
         "min_band_ratio": float(np.min(c.upper_drag / c.lower_drag)),
     }
     if closed.size:
