@@ -32,8 +32,9 @@ def python_row(mesh, corners, i):
 
 def main() -> None:
     case = load_case("examples/vehicles/glider.toml")
-    mesh = vehicle_mesh(case.vehicle, "glider", {"panel_size_m": 0.13})
-    PotentialSolver(vehicle_mesh(case.vehicle, "glider", {"panel_size_m": 0.6}))  # compile the kernels
+    params = dict(case.vehicle.parameters)
+    mesh = vehicle_mesh("glider", {**params, "panel_size_m": 0.13})
+    PotentialSolver(vehicle_mesh("glider", {**params, "panel_size_m": 0.6}))  # compile the kernels
     t0 = time.perf_counter()
     solver = PotentialSolver(mesh)
     build = time.perf_counter() - t0

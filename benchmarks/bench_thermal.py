@@ -14,7 +14,6 @@ import numpy as np
 from scipy.linalg import solve_banded
 
 from reentry.atmosphere import US76_ATMOSPHERE
-from reentry.config.schema import VehicleSpec
 from reentry.constants import STEFAN_BOLTZMANN
 from reentry.geometry import vehicle_mesh
 from reentry.thermal.conduction import Layer, Stack, _cells, _props, solve_conduction
@@ -92,7 +91,7 @@ def banded_baseline(st, t, q):
 
 
 def main() -> None:
-    mesh = vehicle_mesh(VehicleSpec(name="glider", family="glider"), "bench")
+    mesh = vehicle_mesh("glider")
     tr = trajectory()
     st = stack()
     solve_conduction(st, tr.time[:3], surface_heat_flux=np.ones((3, 2)))  # compile (cached afterwards)
