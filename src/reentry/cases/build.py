@@ -33,6 +33,7 @@ from reentry.thermal.design import TPSOptions, tps_stack
 from reentry.thermal.materials import Material, material
 from reentry.thermal.tps import CabinModel
 from reentry.trajectory import SimulationOptions, StopConditions, TableAero
+from reentry.units import deg2rad
 
 
 @contextlib.contextmanager
@@ -96,7 +97,7 @@ def regime_options(spec: AeroSpec) -> RegimeOptions:
         tuple(RegimeBand(b.mach_min, b.mach_max, b.regime) for b in spec.regime_bands),
         PotentialOptions(
             compressibility=spec.compressibility,
-            trailing_edge_angle=math.radians(spec.trailing_edge_angle_deg),
+            trailing_edge_angle=deg2rad(spec.trailing_edge_angle_deg),
             wake_tags=tuple(spec.wake_tags),
             base_tags=tuple(spec.base_tags) if spec.base_wake else (),
         ),
@@ -136,7 +137,7 @@ def read_aero_table(path: Path, source: str) -> TableAero:
         raise CaseFileError(
             source, "vehicle.aero_table_file", f"{path}: the table must fill a Mach x alpha grid"
         )
-    return TableAero(np.array(mach), np.radians(alpha), cl, cd)
+    return TableAero(np.array(mach), deg2rad(alpha), cl, cd)
 
 
 def vehicle_design(
@@ -160,7 +161,7 @@ def vehicle_design(
 def guidance_design(spec: MissionSpec) -> GuidanceDesign:
     """``[mission.guidance]`` in SI and radians."""
     g = spec.guidance
-    r = math.radians
+    r = deg2rad
     return GuidanceDesign(
         kind=g.type,
         alpha=r(g.alpha_deg),

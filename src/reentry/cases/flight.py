@@ -3,7 +3,6 @@
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -22,6 +21,7 @@ from reentry.mdo import (
 )
 from reentry.trajectory.montecarlo import Dispersions, MonteCarloResult, monte_carlo
 from reentry.trajectory.result import Trajectory
+from reentry.units import deg2rad
 
 
 def need_flight(case: CaseFile, source: str) -> None:
@@ -84,7 +84,7 @@ def run_monte_carlo(
     if fi.options.planar:
         raise CaseFileError(source, "mission.integration.planar", "Monte Carlo runs the 3DoF equations only")
     d = case.mission.dispersions
-    r = math.radians
+    r = deg2rad
     disp = Dispersions(
         d.speed_m_s, r(d.flight_path_angle_deg), r(d.heading_deg), d.altitude_m, d.mass_frac, d.lift_frac,
         d.drag_frac, d.density_frac,
