@@ -20,38 +20,14 @@ import numpy as np
 from reentry.aero import FlightConditions, inclination_coefficients
 from reentry.aero.regimes import MultiRegimeModel
 from reentry.atmosphere import US76, AtmosphereState
+from reentry.atmosphere.conditions import EntryConditions, entry_conditions
 from reentry.cases import build
 from reentry.cases.flight import case_vehicle
 from reentry.config import CaseFile
 from reentry.geometry import write_mesh
-from reentry.planet import gravity_spherical
 from reentry.report.aero_plot import plot_coefficients
 from reentry.report.atmosphere import plot_profile
 from reentry.report.mesh_plot import plot_mesh
-
-FREE_MOLECULAR_KN = 10.0
-CONTINUUM_KN = 0.01
-
-
-@dataclass(frozen=True)
-class EntryConditions:
-    """Flight conditions at the entry interface (SI)."""
-
-    altitude_m: float
-    speed_m_s: float
-    density_kg_m3: float
-    temperature_K: float
-    dynamic_pressure_Pa: float
-    mach: float
-    unit_reynolds_1_m: float
-    reference_length_m: float
-    reynolds: float
-    knudsen: float
-    gravity_m_s2: float
-    circular_speed_m_s: float
-    speed_over_circular: float
-    free_molecular_below_altitude_m: float
-    continuum_below_altitude_m: float
 
 
 @dataclass(frozen=True)
@@ -63,19 +39,6 @@ class ProfileResult:
     summary_json: Path
     entry: EntryConditions | None
     vehicle_files: tuple[Path, ...] = ()
-
-
-def _crossing(z: np.ndarray, kn: np.ndarray, level: float) -> float:
-    """Lowest altitude where Kn(z) (increasing with z) reaches ``level``; NaN if it never does."""
-    above = np.nonzero(kn >= level)[0]
-    if above.size == 0:
-        return float("nan")
-    i = above[0]
-    if i == 0:
-        return float(z[0])
-    # log-linear between the bracketing samples
-    f = (np.log(level) - np.log(kn[i - 1])) / (np.log(kn[i]) - np.log(kn[i - 1]))
-    return float(z[i - 1] + f * (z[i] - z[i - 1]))
 
 
 def run_profile(
@@ -103,29 +66,7 @@ def run_profile(
         l_ref = 1.0
         if case.vehicle is not None and case.vehicle.reference_length_m is not None:
             l_ref = case.vehicle.reference_length_m
-        s = atm(e.altitude)
-        rho, v = float(s.density), e.speed
-        g_r, _ = gravity_spherical(planet, planet.radius + e.altitude, e.latitude, gravity_model)
-        vc = float(planet.circular_speed(e.altitude))
-        re_unit = rho * v / float(s.viscosity)
-        kn = state.mean_free_path / l_ref
-        entry = EntryConditions(
-            altitude_m=e.altitude,
-            speed_m_s=v,
-            density_kg_m3=rho,
-            temperature_K=float(s.temperature),
-            dynamic_pressure_Pa=0.5 * rho * v**2,
-            mach=v / float(s.speed_of_sound),
-            unit_reynolds_1_m=re_unit,
-            reference_length_m=l_ref,
-            reynolds=re_unit * l_ref,
-            knudsen=float(s.mean_free_path) / l_ref,
-            gravity_m_s2=float(-g_r),
-            circular_speed_m_s=vc,
-            speed_over_circular=v / vc,
-            free_molecular_below_altitude_m=_crossing(z, kn, FREE_MOLECULAR_KN),
-            continuum_below_altitude_m=_crossing(z, kn, CONTINUUM_KN),
-        )
+        entry = entry_conditions(atm, planet, gravity_model, e.altitude, e.speed, e.latitude, l_ref, z)
 
     vehicle_files: tuple[Path, ...] = ()
     vehicle_summary = None
