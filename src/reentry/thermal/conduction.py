@@ -178,6 +178,31 @@ def _eliminate(j, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta):
 
 
 @njit(cache=True)
+def _reduce_to_surface(r, c, inv_m, alpha):
+    """The elimination's α (into ``alpha``) for this right-hand side; the surface cell's right-hand side."""
+    n = r.shape[0]
+    alpha[n - 1] = r[n - 1] * inv_m[n - 1]
+    for i in range(n - 2, 0, -1):
+        alpha[i] = (r[i] - c[i] * alpha[i + 1]) * inv_m[i]
+    return r[0] - c[0] * alpha[1] if n > 1 else r[0]
+
+
+@njit(cache=True)
+def _right_hand_side(temp, cap, g, g_in, t_in, flux_old, theta, r):
+    """Into ``r``: stored heat and the explicit part of the fluxes between cells, the inner face's and
+    the surface's."""
+    n = temp.shape[0]
+    for i in range(n):
+        r[i] = cap[i] * temp[i]
+        if i > 0:
+            r[i] += (1.0 - theta) * g[i - 1] * (temp[i - 1] - temp[i])
+        if i < n - 1:
+            r[i] += (1.0 - theta) * g[i] * (temp[i + 1] - temp[i])
+    r[n - 1] += theta * g_in * t_in - (1.0 - theta) * g_in * (temp[n - 1] - t_in)
+    r[0] += (1.0 - theta) * flux_old
+
+
+@njit(cache=True)
 def _surface_node(r_surf, b_surf, g_s, theta, q, s_w, t_star, flux_bc, sig_eps, t_amb, bound, iterations):
     """The surface cell's new temperature and the surface temperature (wall held at ``q`` when
     ``flux_bc`` is false; else heating q − s T_s, exactly linear, and re-radiation linearized about the
@@ -214,10 +239,8 @@ def _march(t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, in
     e_in = np.zeros(p)
     for j in prange(p):
         temp = np.full(n, t0[j])
-        work = np.empty((11, n))  # k, ρc, the tridiagonal a b c, rhs, elimination α β, new T, capacity, 1/m
-        k, rc, a, b, c, r, alpha, beta, new, cap, inv_m = (
-            work[0], work[1], work[2], work[3], work[4], work[5], work[6], work[7], work[8], work[9], work[10]
-        )  # fmt: skip
+        # k, ρc, the tridiagonal a b c, rhs, elimination α β, new T, capacity, 1/m
+        k, rc, a, b, c, r, alpha, beta, new, cap, inv_m = np.empty((11, n))
         g = np.empty(max(n - 1, 1))
         t_s = temp[0] if flux_bc else bc[j, 0]
         ts[j, 0] = t_s
@@ -228,9 +251,7 @@ def _march(t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, in
         if not flux_bc:
             flux_old = 2.0 * _lookup(kt, kv, kn, layer_of[0], temp[0]) / dx[j, 0] * (t_s - temp[0])
         qs[j, 0] = flux_old
-        last_dt = -1.0
-        g_in = 0.0
-        b_surf = 0.0
+        last_dt, g_in, b_surf = -1.0, 0.0, 0.0
         for step in range(1, n_t):
             dt = t[step] - t[step - 1]
             # with constant properties and an unchanged step the matrix, its elimination factors (β, 1/m)
@@ -258,26 +279,15 @@ def _march(t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, in
                     )
                 b_surf = _eliminate(j, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta)
                 last_dt = dt
-            # right-hand side: stored heat and the explicit part of the fluxes between cells
-            for i in range(n):
-                r[i] = cap[i] * temp[i]
-                if i > 0:
-                    r[i] += (1.0 - theta) * g[i - 1] * (temp[i - 1] - temp[i])
-                if i < n - 1:
-                    r[i] += (1.0 - theta) * g[i] * (temp[i + 1] - temp[i])
             old_back = temp[n - 1]
-            r[n - 1] += theta * g_in * t_in - (1.0 - theta) * g_in * (old_back - t_in)
-            r[0] += (1.0 - theta) * flux_old
+            _right_hand_side(temp, cap, g, g_in, t_in, flux_old, theta, r)
             g_s = 2.0 * k[0] / dx[j, 0]
             q = bc[j, step]
             # the surface can be no hotter than the larger of the radiative-equilibrium temperature and
             # the hottest cell: a bound that keeps the first Newton steps from overshooting
             t_eq = ((q + sig_eps * t_amb**4) / sig_eps) ** 0.25 if sig_eps > 0.0 else np.inf
             bound = max(t_eq, temp.max())
-            alpha[n - 1] = r[n - 1] * inv_m[n - 1]
-            for i in range(n - 2, 0, -1):
-                alpha[i] = (r[i] - c[i] * alpha[i + 1]) * inv_m[i]
-            r_surf = r[0] - c[0] * alpha[1] if n > 1 else r[0]
+            r_surf = _reduce_to_surface(r, c, inv_m, alpha)
             new[0], t_s = _surface_node(
                 r_surf, b_surf, g_s, theta, q, slope[j, step], t_s if flux_bc else q, flux_bc, sig_eps, t_amb,
                 bound, iterations,

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from reentry.constants import SUTTON_GRAVES_EARTH
+from reentry.thermal.equilibrium_air import air_state, equilibrium_normal_shock
 
 
 @dataclass(frozen=True)
@@ -58,8 +59,6 @@ def fay_riddell(
     gradient du_e/dx = sqrt(2 (p_e − p∞)/ρ_e) / R_n, h_D the chemical (dissociation) enthalpy at the edge,
     the wall in equilibrium at T_w and p_e. Freestream pressure [Pa], temperature [K], speed [m/s] and
     wall temperature broadcast; valid while the edge stays below about 9,000 K (no ionization)."""
-    from reentry.thermal.equilibrium_air import air_state, equilibrium_normal_shock
-
     if not (np.isfinite(nose_radius) and nose_radius > 0):
         raise ValueError(f"nose radius must be positive, got {nose_radius}")
     p, t, v, tw = np.broadcast_arrays(
