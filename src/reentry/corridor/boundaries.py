@@ -31,7 +31,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reentry.constants import CP_AIR, G0, STEFAN_BOLTZMANN
-from reentry.planet import glide_gravity
+from reentry.planet import EARTH, glide_gravity
 
 FloatArray = NDArray[np.float64]
 
@@ -140,8 +140,8 @@ def corridor(
     reference_area: float,
     coefficients: Callable[[FloatArray], tuple[FloatArray, FloatArray]],
     atmosphere,
-    mu: float = 3.986004418e14,
-    radius: float = 6_378_137.0,
+    mu: float = EARTH.mu,
+    radius: float = EARTH.radius,
     max_load_factor: float | None = None,
     max_dynamic_pressure: float | None = None,
     temperature_limits: tuple[TemperatureLimit, ...] = (),

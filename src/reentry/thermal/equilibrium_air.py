@@ -21,7 +21,7 @@ from importlib import resources
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from reentry.constants import AVOGADRO, BOLTZMANN, GAS_CONSTANT
+from reentry.constants import AVOGADRO, BOLTZMANN, CP_AIR, GAS_CONSTANT
 
 FloatArray = NDArray[np.float64]
 PLANCK = 6.62607015e-34  # J s (CODATA 2018, exact)
@@ -200,7 +200,7 @@ def temperature_from_enthalpy(pressure: ArrayLike, enthalpy: ArrayLike, iteratio
     hi = np.full(p.shape, T_MAX)
     if np.any(h < air_state(p, lo).enthalpy) or np.any(h > air_state(p, hi).enthalpy):
         raise ValueError("enthalpy outside the equilibrium-air range (50–20,000 K)")
-    t = np.clip(h / 1004.5, 200.0, 6000.0)
+    t = np.clip(h / CP_AIR, 200.0, 6000.0)
     for _ in range(iterations):
         s = air_state(p, t)
         r = s.enthalpy - h
