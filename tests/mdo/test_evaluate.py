@@ -76,6 +76,16 @@ def test_nose_radius_from_geometry_reaches_every_heating_consumer(two_noses):
     # the TPS is laid on the new mesh: its mass changes with it
     assert large.tps.mass != pytest.approx(small.tps.mass, rel=1e-3)
     assert large.mass.by_group()["tps"] == pytest.approx(large.tps.mass)
+    # the breakdown closes on the given entry mass: TPS plus what is not yet allocated to components
+    assert large.mass.total == pytest.approx(400.0, rel=1e-12)
+    assert large.mass.by_group()["unallocated"] == pytest.approx(400.0 - large.tps.mass)
+
+
+def test_a_tps_heavier_than_the_vehicle_is_reported_as_the_failure():
+    light = {**CASE, "vehicle": {**CASE["vehicle"], "mass_kg": 5.0}}
+    ev = _chain(light)
+    assert not ev.feasible and "heavier than the entry mass" in ev.failure
+    assert ev.mass.total == pytest.approx(ev.tps.mass)
 
 
 def test_evaluation_is_picklable_and_deterministic(two_noses):

@@ -116,18 +116,31 @@ def evaluate(
         fi.model, fi.initial, fi.guidance, fi.planet, fi.atmosphere, fi.stop, fi.options, fi.heating
     )
     heating = tps = None
-    items = [MassItem("entry mass (given)", vehicle.require_mass(), "gross", "vehicle definition")]
     if options.tps is not None:
         if vehicle.mesh is None:
             raise ParameterError("thermal", f"TPS design needs the vehicle's mesh; {vehicle.name!r} has none")
         heating = vehicle_heating(vehicle, tr, options.tps)
         tps = design_tps(vehicle.mesh, heating, options.tps)
-        items.extend(tps.mass_items())
+    mass, over = mass_breakdown(vehicle.require_mass(), tps)
     corridor = corridor_of(fi.model, vehicle, mission, options.corridor) if options.corridor_output else None
     failure = None
     if tr.stop_reason in FAILED_STOPS:
         failure = f"the entry ended on {tr.stop_reason} at t = {tr.time[-1]:.0f} s"
-    return Evaluation(vehicle, aero, tr, heating, tps, MassBreakdown(tuple(items)), corridor, failure)
+    elif over:
+        failure = f"the TPS ({tps.mass:.0f} kg) is heavier than the entry mass ({vehicle.mass:.0f} kg)"
+    return Evaluation(vehicle, aero, tr, heating, tps, mass, corridor, failure)
+
+
+def mass_breakdown(entry_mass: float, tps: TPSDesign | None) -> tuple[MassBreakdown, bool]:
+    """The entry mass split into the sized TPS (per material) and the rest, not yet allocated to
+    components (their mass models come with the design studies); ``True`` when the TPS alone exceeds
+    the entry mass."""
+    items = tps.mass_items() if tps is not None else ()
+    rest = entry_mass - sum(i.mass for i in items)
+    unallocated = MassItem(
+        "unallocated (entry mass less TPS)", max(rest, 0.0), "unallocated", "vehicle definition"
+    )
+    return MassBreakdown((*items, unallocated)), rest < 0.0
 
 
 def vehicle_heating(vehicle: Vehicle, trajectory: Trajectory, options: TPSOptions) -> PanelHeating:
