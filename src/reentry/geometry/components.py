@@ -2,7 +2,8 @@
 
 Parts are closed meshes that overlap; :func:`union` joins them with a robust mesh boolean (manifold3d)
 so that the vehicle is one closed, outward-oriented triangulated surface without interior panels. Each
-input panel's tag survives the union (manifold3d carries a per-triangle ``face_id``).
+input panel's tag survives the union (manifold3d carries a per-triangle ``face_id``, which we set per input
+panel, so that manifold3d 4 does not merge whole coplanar regions of a tag; see :func:`union`).
 """
 
 from __future__ import annotations
@@ -195,6 +196,25 @@ def _collapse_shortest_edges(
     return tris[keep], tags[keep]
 
 
+def _boolean_union(m3, solids_in: Sequence[tuple[Mesh, NDArray[np.intp]]]):
+    """manifold3d union of triangulated parts, ``face_id`` given per input triangle; the output mesh."""
+    solids = []
+    for tri, face in solids_in:
+        solid = m3.Manifold(
+            m3.Mesh64(
+                vert_properties=np.array(tri.vertices, dtype=np.float64, order="C"),
+                tri_verts=np.array(tri.panels[:, :3], dtype=np.uint64, order="C"),
+                face_id=np.asarray(face, dtype=np.uint64),
+            )
+        )
+        if solid.status() != m3.Error.NoError:
+            raise MeshError(
+                f"union: part with tags {tri.tag_names} is not a valid closed solid ({solid.status()})"
+            )
+        solids.append(solid)
+    return m3.Manifold.batch_boolean(solids, m3.OpType.Add).to_mesh64()
+
+
 def union(
     parts: Sequence[Mesh],
     reference: Reference | None = None,
@@ -207,41 +227,66 @@ def union(
     cross are removed by edge flips (:func:`flip_slivers`), which keep the surface closed. With
     ``symmetric`` (parts mirror-symmetric about y = 0) the result is made exactly symmetric by
     :func:`symmetrized` (kept as computed if that fails).
+
+    manifold3d merges and re-triangulates coplanar neighbours that share a ``face_id`` (version 4 does so
+    over the whole surface, 3.x only where the boolean cuts). So that the input panels survive wherever
+    no other part cuts them, whatever the version, the union runs twice: first with one id per input
+    panel, which shows the panels the boolean cut; then with one id per input panel for the uncut ones
+    and one per (tag, side of y = 0) for the cut ones, which lets the cut region be cleaned up as before
+    without merging across the symmetry plane.
     """
     import manifold3d as m3
 
+    if not parts:
+        raise MeshError("union: no parts")
     names: list[str] = []
-    solids = []
+    tris, panel_of, tag_of = [], [], []
+    n_faces = 0
     for part in parts:
         if not part.is_closed:
             raise MeshError("union: every part must be a closed mesh")
-        tri = part.triangulated()
         ids = []
-        for t in tri.tag_names:
+        for t in part.tag_names:
             if t not in names:
                 names.append(t)
             ids.append(names.index(t))
-        mg = m3.Mesh64(
-            vert_properties=np.array(tri.vertices, dtype=np.float64, order="C"),
-            tri_verts=np.array(tri.panels[:, :3], dtype=np.uint64, order="C"),
-            face_id=np.asarray(ids, dtype=np.uint64)[tri.tag_ids],
+        tri = part.triangulated()
+        tris.append(tri)
+        # triangulated() keeps the panels' order and appends each quadrilateral's second triangle
+        panel_of.append(
+            np.concatenate([np.arange(part.n_panels), np.nonzero(~part.is_triangle)[0]]) + n_faces
         )
-        solid = m3.Manifold(mg)
-        if solid.status() != m3.Error.NoError:
-            raise MeshError(
-                f"union: part with tags {tri.tag_names} is not a valid closed solid ({solid.status()})"
-            )
-        solids.append(solid)
-    if not solids:
-        raise MeshError("union: no parts")
-    out = m3.Manifold.batch_boolean(solids, m3.OpType.Add).to_mesh64()
+        tag_of.append(np.asarray(ids, dtype=np.intp)[tri.tag_ids])
+        n_faces += part.n_panels
+    panel = np.concatenate(panel_of)
+    tag = np.concatenate(tag_of)
+    tri_area = np.concatenate([t.areas for t in tris])
+    first = _boolean_union(m3, list(zip(tris, panel_of, strict=True)))
+    out_tri = np.asarray(first.tri_verts, dtype=np.intp)
+    out_face = np.asarray(first.face_id, dtype=np.intp)
+    p = np.asarray(first.vert_properties[:, :3], dtype=float)[out_tri]
+    out_area = 0.5 * np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1)
+    n_in = np.bincount(panel, minlength=n_faces)
+    n_out = np.bincount(out_face, minlength=n_faces)
+    a_in = np.bincount(panel, tri_area, minlength=n_faces)
+    a_out = np.bincount(out_face, out_area, minlength=n_faces)
+    cut = (n_out > 0) & ((n_out != n_in) | (np.abs(a_out - a_in) > 1e-9 * a_in))
+    # ids for the second pass: uncut panels keep their own; cut ones one per (tag, side of y = 0)
+    centroid_y = np.concatenate([t.centroids[:, 1] for t in tris])
+    side = (centroid_y > 0.0).astype(np.intp)
+    key = np.where(cut[panel], n_faces + 2 * tag + side, panel)
+    face_tag = np.zeros(n_faces + 2 * len(names), dtype=np.intp)
+    face_tag[panel] = tag
+    face_tag[n_faces + 2 * tag + side] = tag
+    offsets = np.cumsum([0] + [t.n_panels for t in tris])
+    out = _boolean_union(m3, [(t, key[offsets[i] : offsets[i + 1]]) for i, t in enumerate(tris)])
     verts = np.asarray(out.vert_properties[:, :3], dtype=float)
-    tris = np.asarray(out.tri_verts, dtype=np.intp)
-    fid = np.asarray(out.face_id, dtype=np.intp)
+    fid = face_tag[np.asarray(out.face_id, dtype=np.intp)]
     used = sorted(set(fid.tolist()))
     remap = np.zeros(max(used) + 1, dtype=np.intp)
     remap[used] = np.arange(len(used))
-    mesh = flip_slivers(Mesh(verts, tris, remap[fid], tuple(names[i] for i in used), reference))
+    tris_out = np.asarray(out.tri_verts, dtype=np.intp)
+    mesh = flip_slivers(Mesh(verts, tris_out, remap[fid], tuple(names[i] for i in used), reference))
     if symmetric:
         sym = symmetrized(mesh, mirror_tags)
         if sym is not None:

@@ -1,0 +1,53 @@
+"""The union of parts keeps the input panels where no other part cuts them, and a symmetric vehicle comes
+out exactly mirror-symmetric (whatever the manifold3d version: 4.x re-triangulates coplanar faces that
+share a face id over the whole surface, 3.x only where the boolean cuts)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from reentry.geometry.components import box, union
+from reentry.geometry.mesh import MeshError
+
+
+def _body_and_cross_bar():
+    body = box((0.0, -1.0, -0.5), (6.0, 2.0, 1.0), {"-x": "nose", "+x": "base"}, divisions=6)
+    bar = box((2.0, -2.0, -0.2), (1.0, 4.0, 0.4), {}, divisions=4).retagged({"box": "bar"})
+    return body, bar
+
+
+def test_union_keeps_the_panels_that_no_part_cuts():
+    body, bar = _body_and_cross_bar()
+    out = union([body, bar])
+    assert out.is_closed and out.is_consistently_oriented
+    assert out.volume == pytest.approx(6.0 * 2.0 * 1.0 + 1.0 * 2.0 * 0.4, rel=1e-12)
+    for tag in ("nose", "base"):
+        # 6 x 6 quadrilaterals, two triangles each, on the same grid points as the input face
+        assert out.select(tag).n_panels == 2 * 6 * 6
+        got = np.unique(np.round(out.select(tag).vertices, 12), axis=0)
+        want = np.unique(np.round(body.select(tag).vertices, 12), axis=0)
+        np.testing.assert_array_equal(got, want)
+
+
+def test_symmetric_union_is_exactly_mirror_symmetric():
+    body, bar = _body_and_cross_bar()
+    out = union([body, bar], symmetric=True)
+    assert out.is_closed and out.is_consistently_oriented
+    v = out.vertices
+    y = v[out.panels[:, :3], 1]
+    assert not np.any((y > 0.0).any(axis=1) & (y < 0.0).any(axis=1))  # no panel crosses y = 0
+    mirrored = v * np.array([1.0, -1.0, 1.0])
+    key = {tuple(p) for p in np.round(v, 12)}
+    assert all(tuple(p) in key for p in np.round(mirrored, 12))
+    assert np.abs(out.area_vectors.sum(axis=0)).max() < 1e-12 * out.wetted_area  # closed: Σ A n = 0
+    right = out.centroids[:, 1] > 0.0
+    assert out.areas[right].sum() == pytest.approx(out.areas[out.centroids[:, 1] < 0.0].sum(), rel=1e-14)
+
+
+def test_union_refuses_open_parts_and_no_parts():
+    body, _ = _body_and_cross_bar()
+    with pytest.raises(MeshError, match="no parts"):
+        union([])
+    with pytest.raises(MeshError, match="closed"):
+        union([body.subset(body.centroids[:, 0] > 0.1)])
