@@ -11,6 +11,7 @@ from reentry.atmosphere import (
     TabulatedAtmosphere,
     TabulatedMultiplier,
 )
+from reentry.errors import InputError
 
 
 def test_exponential_closed_form():
@@ -24,7 +25,7 @@ def test_exponential_closed_form():
 
 
 def test_exponential_rejects_bad_parameters():
-    with pytest.raises(ValueError, match="scale_height"):
+    with pytest.raises(InputError, match="scale_height"):
         ExponentialAtmosphere(scale_height=-1.0)
 
 
@@ -51,7 +52,7 @@ def test_tabulated_refuses_outside_its_table(tmp_path):
         "# comment line\naltitude_m,temperature_K,pressure_Pa\n0,288.15,101325\n1000,281.65,89876\n"
     )
     atm = TabulatedAtmosphere.from_csv(csv)
-    with pytest.raises(ValueError, match="outside the valid range"):
+    with pytest.raises(InputError, match="outside the valid range"):
         atm(2000.0)
     assert float(atm(2000.0, clamp=True).pressure) == pytest.approx(89876.0)
 
@@ -71,7 +72,7 @@ def test_tabulated_refuses_outside_its_table(tmp_path):
 def test_malformed_csv_gives_clear_error(tmp_path, text, message):
     csv = tmp_path / "bad.csv"
     csv.write_text(text)
-    with pytest.raises(ValueError, match=message):
+    with pytest.raises(InputError, match=message):
         TabulatedAtmosphere.from_csv(csv)
 
 
@@ -88,7 +89,7 @@ def test_perturbation_scales_density_and_keeps_temperature():
 
 def test_perturbation_refuses_nonpositive_factor():
     atm = PerturbedAtmosphere(US76_ATMOSPHERE, lambda z: np.zeros_like(z))
-    with pytest.raises(ValueError, match="positive"):
+    with pytest.raises(InputError, match="positive"):
         atm(1000.0)
-    with pytest.raises(ValueError, match="positive"):
+    with pytest.raises(InputError, match="positive"):
         TabulatedMultiplier(np.array([0.0, 1.0]), np.array([1.0, -1.0]))

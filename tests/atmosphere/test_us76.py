@@ -6,18 +6,19 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from reentry.atmosphere import US76, US76_ATMOSPHERE, geopotential_height
+from reentry.errors import InputError
 
 
 @pytest.mark.parametrize("bad", [-5001.0, 1_000_001.0, 2e6, -1e5])
 def test_out_of_range_altitude_is_refused_with_value_and_range(bad):
-    with pytest.raises(ValueError) as err:
+    with pytest.raises(InputError) as err:
         US76_ATMOSPHERE(np.array([0.0, bad]))
     msg = str(err.value)
     assert f"{bad:g}" in msg and "-5000" in msg and "1e+06" in msg
 
 
 def test_nan_altitude_is_refused():
-    with pytest.raises(ValueError, match="not a finite number"):
+    with pytest.raises(InputError, match="not a finite number"):
         US76_ATMOSPHERE([0.0, float("nan")])
 
 

@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reentry import constants as c
+from reentry.errors import InputError
 
 FloatArray = NDArray[np.float64]
 
@@ -88,15 +89,18 @@ def checked_altitude(altitude: ArrayLike, bounds: tuple[float, float], model: st
         return z
     if not np.all(np.isfinite(z)):
         bad = z[~np.isfinite(z)].flat[0]
-        raise ValueError(f"altitude {bad} is not a finite number; {model} is valid from {lo:g} m to {hi:g} m")
+        raise InputError(
+            "", f"altitude {bad} is not a finite number; {model} is valid from {lo:g} m to {hi:g} m"
+        )
     if clamp:
         return np.clip(z, lo, hi)
     outside = (z < lo) | (z > hi)
     if np.any(outside):
         bad = float(z[outside].flat[0])
-        raise ValueError(
+        raise InputError(
+            "",
             f"altitude {bad:g} m ({bad / 1000.0:g} km) is outside the valid range of {model}: "
-            f"{lo:g} m to {hi:g} m ({lo / 1000.0:g} to {hi / 1000.0:g} km)"
+            f"{lo:g} m to {hi:g} m ({lo / 1000.0:g} to {hi / 1000.0:g} km)",
         )
     return z
 
@@ -162,7 +166,7 @@ class PerturbedAtmosphere:
         s = self.base(altitude, clamp=clamp)
         f = np.broadcast_to(np.asarray(self.multiplier(s.altitude), dtype=float), s.altitude.shape)
         if not np.all(np.isfinite(f)) or np.any(f <= 0.0):
-            raise ValueError("density multiplier must be finite and positive at every altitude")
+            raise InputError("", "density multiplier must be finite and positive at every altitude")
         return AtmosphereState(
             altitude=s.altitude,
             temperature=s.temperature,
@@ -187,13 +191,13 @@ class TabulatedMultiplier:
         z = np.asarray(self.altitude, dtype=float)
         f = np.asarray(self.factor, dtype=float)
         if z.ndim != 1 or z.shape != f.shape or z.size < 1:
-            raise ValueError("multiplier profile needs 1-D altitude and factor arrays of equal length")
+            raise InputError("", "multiplier profile needs 1-D altitude and factor arrays of equal length")
         if not (np.all(np.isfinite(z)) and np.all(np.isfinite(f))):
-            raise ValueError("multiplier profile contains NaN or inf")
+            raise InputError("", "multiplier profile contains NaN or inf")
         if np.any(np.diff(z) <= 0.0):
-            raise ValueError("multiplier profile altitudes must be strictly increasing")
+            raise InputError("", "multiplier profile altitudes must be strictly increasing")
         if np.any(f <= 0.0):
-            raise ValueError("multiplier profile factors must be positive")
+            raise InputError("", "multiplier profile factors must be positive")
         object.__setattr__(self, "altitude", z)
         object.__setattr__(self, "factor", f)
 

@@ -11,6 +11,7 @@ from numpy.typing import ArrayLike
 
 from reentry import constants as c
 from reentry.atmosphere.base import AtmosphereState, FloatArray, checked_altitude, state_from_thermo
+from reentry.errors import InputError
 
 
 @dataclass(frozen=True)
@@ -33,9 +34,11 @@ class ExponentialAtmosphere:
         for key in ("density_sea_level", "scale_height", "molar_mass"):
             v = getattr(self, key)
             if not (np.isfinite(v) and v > 0.0):
-                raise ValueError(f"exponential atmosphere: {key} must be a positive number, got {v}")
+                raise InputError("", f"exponential atmosphere: {key} must be a positive number, got {v}")
         if self.temperature is not None and not (np.isfinite(self.temperature) and self.temperature > 0):
-            raise ValueError(f"exponential atmosphere: temperature must be positive, got {self.temperature}")
+            raise InputError(
+                "", f"exponential atmosphere: temperature must be positive, got {self.temperature}"
+            )
 
     @property
     def isothermal_temperature(self) -> float:
@@ -77,20 +80,20 @@ class TabulatedAtmosphere:
         for key in ("altitude", "temperature", "pressure", "density", "molar_mass"):
             a = np.asarray(getattr(self, key), dtype=float)
             if a.ndim != 1:
-                raise ValueError(f"{self.source}: column {key} must be one-dimensional")
+                raise InputError("", f"{self.source}: column {key} must be one-dimensional")
             if not np.all(np.isfinite(a)):
-                raise ValueError(f"{self.source}: column {key} contains NaN or inf")
+                raise InputError("", f"{self.source}: column {key} contains NaN or inf")
             arrays[key] = a
         n = arrays["altitude"].size
         if n < 2:
-            raise ValueError(f"{self.source}: a tabulated atmosphere needs at least 2 rows, got {n}")
+            raise InputError("", f"{self.source}: a tabulated atmosphere needs at least 2 rows, got {n}")
         if any(a.size != n for a in arrays.values()):
-            raise ValueError(f"{self.source}: all columns must have the same length")
+            raise InputError("", f"{self.source}: all columns must have the same length")
         if np.any(np.diff(arrays["altitude"]) <= 0.0):
-            raise ValueError(f"{self.source}: altitude_m must be strictly increasing")
+            raise InputError("", f"{self.source}: altitude_m must be strictly increasing")
         for key in ("temperature", "pressure", "density", "molar_mass"):
             if np.any(arrays[key] <= 0.0):
-                raise ValueError(f"{self.source}: column {key} must be positive")
+                raise InputError("", f"{self.source}: column {key} must be positive")
         for key, a in arrays.items():
             object.__setattr__(self, key, a)
         object.__setattr__(self, "_log_p", np.log(arrays["pressure"]))
@@ -125,31 +128,33 @@ class TabulatedAtmosphere:
         try:
             text = path.read_text()
         except OSError as exc:
-            raise ValueError(f"{path}: cannot read atmosphere table ({exc.strerror})") from None
+            raise InputError("", f"{path}: cannot read atmosphere table ({exc.strerror})") from None
         rows = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
         if not rows:
-            raise ValueError(f"{path}: atmosphere table is empty")
+            raise InputError("", f"{path}: atmosphere table is empty")
         reader = csv.reader(rows)
         header = [h.strip() for h in next(reader)]
         known = {"altitude_m", "temperature_K", "pressure_Pa", "density_kg_m3", "molar_mass_kg_mol"}
         unknown = [h for h in header if h not in known]
         if unknown:
-            raise ValueError(f"{path}: unknown column {unknown[0]!r}; expected some of {sorted(known)}")
+            raise InputError("", f"{path}: unknown column {unknown[0]!r}; expected some of {sorted(known)}")
         for req in ("altitude_m", "temperature_K"):
             if req not in header:
-                raise ValueError(f"{path}: missing column {req!r}")
+                raise InputError("", f"{path}: missing column {req!r}")
         if "pressure_Pa" not in header and "density_kg_m3" not in header:
-            raise ValueError(f"{path}: needs a pressure_Pa or a density_kg_m3 column")
+            raise InputError("", f"{path}: needs a pressure_Pa or a density_kg_m3 column")
         cols: dict[str, list[float]] = {h: [] for h in header}
         for lineno, row in enumerate(reader, start=2):
             if len(row) != len(header):
-                raise ValueError(f"{path}: data row {lineno} has {len(row)} fields, expected {len(header)}")
+                raise InputError(
+                    "", f"{path}: data row {lineno} has {len(row)} fields, expected {len(header)}"
+                )
             for h, v in zip(header, row, strict=True):
                 try:
                     cols[h].append(float(v))
                 except ValueError:
                     msg = f"{path}: data row {lineno}, column {h}: {v.strip()!r} is not a number"
-                    raise ValueError(msg) from None
+                    raise InputError("", msg) from None
         arr = {h: np.array(v) for h, v in cols.items()}
         m = arr.get("molar_mass_kg_mol", np.full_like(arr["altitude_m"], c.US76_MOLAR_MASS_SEA_LEVEL))
         t = arr["temperature_K"]
