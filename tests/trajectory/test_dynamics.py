@@ -41,7 +41,7 @@ def test_compiled_rhs_equals_the_one_definition(gravity):
     got = np.empty_like(ref)
     for i in range(y.shape[1]):
         g_r, g_n = _gravity(y[0, i], y[2, i], dyn.mu, dyn.radius, dyn.j2)
-        got[:, i] = _eom(
+        _eom(
             y[:, i].copy(),
             f.lift[i],
             f.drag[i],
@@ -53,6 +53,7 @@ def test_compiled_rhs_equals_the_one_definition(gravity):
             g_r,
             g_n,
             dyn.omega,
+            got[:, i],
         )
     scale = np.maximum(np.abs(ref), 1e-300)
     assert np.max(np.abs(got - ref) / scale) < 1e-10

@@ -56,7 +56,11 @@ class Dynamics(Protocol):
 
 def rhs(dynamics: Dynamics, y: FloatArray, forces: Forces, alpha, bank) -> FloatArray:
     """dy/dt as one numpy array of the shape of ``y``."""
-    return np.stack(np.broadcast_arrays(*dynamics.derivatives(y, forces, alpha, bank, np)))
+    d = dynamics.derivatives(y, forces, alpha, bank, np)
+    try:
+        return np.stack(d)
+    except ValueError:  # a row that is a scalar (e.g. no mass flow): broadcast to the batch
+        return np.stack(np.broadcast_arrays(*d))
 
 
 @dataclass(frozen=True)

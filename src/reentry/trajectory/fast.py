@@ -38,23 +38,22 @@ def _interp1(x, xs, ys):
     return ys[i] * (1.0 - w) + ys[i + 1] * w
 
 
-@njit(cache=True)
-def _bilinear(x, y, xs, ys, tab):
+@njit(cache=True, inline="always")
+def _bilinear2(x, y, xs, ys, tab_a, tab_b):
+    """two tables on one (x, y) grid, bilinear, clamped at the edges (one index search for both)"""
     x = min(max(x, xs[0]), xs[-1])
     y = min(max(y, ys[0]), ys[-1])
     i = min(max(np.searchsorted(xs, x) - 1, 0), xs.size - 2)
     j = min(max(np.searchsorted(ys, y) - 1, 0), ys.size - 2)
     u = (x - xs[i]) / (xs[i + 1] - xs[i])
     v = (y - ys[j]) / (ys[j + 1] - ys[j])
-    return (
-        tab[i, j] * (1 - u) * (1 - v)
-        + tab[i + 1, j] * u * (1 - v)
-        + tab[i, j + 1] * (1 - u) * v
-        + tab[i + 1, j + 1] * u * v
-    )
+    w00, w10, w01, w11 = (1 - u) * (1 - v), u * (1 - v), (1 - u) * v, u * v
+    a = tab_a[i, j] * w00 + tab_a[i + 1, j] * w10 + tab_a[i, j + 1] * w01 + tab_a[i + 1, j + 1] * w11
+    b = tab_b[i, j] * w00 + tab_b[i + 1, j] * w10 + tab_b[i, j + 1] * w01 + tab_b[i + 1, j + 1] * w11
+    return a, b
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _air(h, h0, dh, log_rho, sound):
     s = (h - h0) / dh
     s = min(max(s, 0.0), log_rho.size - 1.000001)
@@ -63,7 +62,7 @@ def _air(h, h0, dh, log_rho, sound):
     return math.exp(log_rho[i] * (1 - w) + log_rho[i + 1] * w), sound[i] * (1 - w) + sound[i + 1] * w
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _gravity(r, lat, mu, rad, j2):
     """compiled copy of :func:`.eom.gravity_components` (inward radial, northward)"""
     g = mu / (r * r)
@@ -74,9 +73,9 @@ def _gravity(r, lat, mu, rad, j2):
     return g * (1.0 - 1.5 * k * (3.0 * s * s - 1.0)), -3.0 * g * k * s * math.cos(lat)
 
 
-@njit(cache=True)
-def _eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omega):
-    """compiled copy of :func:`.eom.spherical_derivatives` (checked against it by a test)"""
+@njit(cache=True, inline="always")
+def _eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omega, out):
+    """compiled copy of :func:`.eom.spherical_derivatives` (checked against it by a test), into out"""
     r, lat, v, gam, psi = y[0], y[2], y[3], y[4], y[5]
     sg, cg = math.sin(gam), math.cos(gam)
     sp, cp = math.sin(psi), math.cos(psi)
@@ -84,7 +83,6 @@ def _eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omega):
     sb, cb = math.sin(bank), math.cos(bank)
     lift_t = lift + thrust * math.sin(alpha)
     w2 = omega * omega
-    out = np.empty(7)
     out[0] = v * sg
     out[1] = v * cg * sp / (r * cl)
     out[2] = v * cg * cp / r
@@ -97,10 +95,9 @@ def _eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omega):
     vcp = vcp - 2.0 * omega * v * cg * (math.tan(gam) * cp * cl - sl) + w2 * r * sp * sl * cl
     out[5] = vcp / (v * cg)
     out[6] = -mdot
-    return out
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _aero_forces(y, alpha, p, atm, aero, fac):
     """(lift, drag) specific forces [m/s^2], density [kg/m^3] and Mach at the state, α held"""
     rad, s_ref = p[1], p[4]
@@ -111,19 +108,20 @@ def _aero_forces(y, alpha, p, atm, aero, fac):
     rho *= fac[0]
     mach = v / a
     qs_m = 0.5 * rho * v * v * s_ref / m
-    lift = fac[1] * _bilinear(mach, alpha, am, aa, cl_t) * qs_m
-    drag = fac[2] * _bilinear(mach, alpha, am, aa, cd_t) * qs_m
+    cl, cd = _bilinear2(mach, alpha, am, aa, cl_t, cd_t)
+    lift = fac[1] * cl * qs_m
+    drag = fac[2] * cd * qs_m
     return lift, drag, rho, mach
 
 
-@njit(cache=True)
-def _stage(t, y, args):
-    """dy/dt with (α, σ) held: the RK4 stage of the compiled path"""
+@njit(cache=True, inline="always")
+def _stage(t, y, args, out):
+    """dy/dt with (α, σ) held, into out: the RK4 stage of the compiled path"""
     p, atm, aero, alpha, bank, fac = args
     mu, rad, j2, omega = p[0], p[1], p[2], p[3]
     lift, drag, _, _ = _aero_forces(y, alpha, p, atm, aero, fac)
     g_r, g_n = _gravity(y[0], y[2], mu, rad, j2)
-    return _eom(y, lift, drag, 0.0, 0.0, 0.0, alpha, bank, g_r, g_n, omega)
+    _eom(y, lift, drag, 0.0, 0.0, 0.0, alpha, bank, g_r, g_n, omega, out)
 
 
 @njit(cache=True)
@@ -143,13 +141,16 @@ _crossing_weight = njit(cache=True)(crossing_weight)
 @njit(cache=True)
 def _fly_one(y0, dt, t_max, p, atm, aero, law, limits, fac, heat_k, nose_radius, record):
     """One trajectory by the shared RK4 step and stops (as :func:`.integrate.fly_rk4`): the law commanded
-    once per step and held. Returns peaks (g, q, Sutton–Graves heat flux), end time, state and stop code,
-    and, if ``record``, every step's start and the end point with the held (α, σ)."""
+    once per step and held. Returns peaks (g, q, Sutton–Graves heat flux; zero when ``record``), end
+    time, state and stop code, and, if ``record``, every step's start and the end point with the held
+    (α, σ)."""
     alt_min, skip_alt, speed_min, mach_min = limits
     n_rec = int(t_max / dt) + 2 if record else 1
     ts, ys, ctl = np.empty(n_rec), np.empty((7, n_rec)), np.empty((2, n_rec))
     y = y0.copy()
-    lift, drag, rho, mach = _aero_forces(y, 0.0, p, atm, aero, fac)
+    y_new = np.empty(7)
+    k = (np.empty(7), np.empty(7), np.empty(7), np.empty(7), np.empty(7))
+    mach = y[3] / _air(y[0] - p[1], atm[0], atm[1], atm[2], atm[3])[1]
     g_old = _stop_values(y[0] - p[1], y[3], mach, alt_min, skip_alt, speed_min, mach_min)
     peak_g, peak_q, peak_h = 0.0, 0.0, 0.0
     t, n, code = 0.0, 0, 0
@@ -158,17 +159,19 @@ def _fly_one(y0, dt, t_max, p, atm, aero, law, limits, fac, heat_k, nose_radius,
         h = min(dt, t_max - t)
         alpha, bank = _command(y, mach, p[1], law)
         args = (p, atm, aero, alpha, bank, fac)
-        k1 = _stage(t, y, args)
         lift, drag, rho, mach = _aero_forces(y, alpha, p, atm, aero, fac)
-        peak_g = max(peak_g, math.sqrt(lift * lift + drag * drag) / G0)
-        peak_q = max(peak_q, 0.5 * rho * y[3] * y[3])
-        if nose_radius > 0:
-            peak_h = max(peak_h, heat_k * math.sqrt(rho / nose_radius) * y[3] ** 3)
+        g_r, g_n = _gravity(y[0], y[2], p[0], p[1], p[2])
+        _eom(y, lift, drag, 0.0, 0.0, 0.0, alpha, bank, g_r, g_n, p[3], k[0])
         if record:
             ts[n], ys[:, n], ctl[0, n], ctl[1, n] = t, y, alpha, bank
             n += 1
-        y_new = _rk4_step(t, y, h, args, k1)
-        _, _, _, mach = _aero_forces(y_new, 0.0, p, atm, aero, fac)
+        else:
+            peak_g = max(peak_g, math.sqrt(lift * lift + drag * drag) / G0)
+            peak_q = max(peak_q, 0.5 * rho * y[3] * y[3])
+            if nose_radius > 0:
+                peak_h = max(peak_h, heat_k * math.sqrt(rho / nose_radius) * y[3] ** 3)
+        _rk4_step(t, y, h, args, k, y_new)
+        mach = y_new[3] / _air(y_new[0] - p[1], atm[0], atm[1], atm[2], atm[3])[1]
         g_new = _stop_values(y_new[0] - p[1], y_new[3], mach, alt_min, skip_alt, speed_min, mach_min)
         for j in range(4):
             if _crossed(g_old[j], g_new[j]):
@@ -180,7 +183,7 @@ def _fly_one(y0, dt, t_max, p, atm, aero, law, limits, fac, heat_k, nose_radius,
             break
         g_old = g_new
         t += h
-        y = y_new
+        y[:] = y_new
     if record:
         ts[n], ys[:, n], ctl[0, n], ctl[1, n] = t, y, alpha, bank
         n += 1

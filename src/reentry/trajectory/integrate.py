@@ -29,15 +29,27 @@ _EPS4 = 4.0 * np.finfo(float).eps  # the root tolerance of solve_ivp's event loc
 
 
 def rk4_step_for(stage: Callable) -> Callable:
-    """The classical Runge–Kutta step ``step(t, y, h, args, k1)`` of dy/dt = stage(t, y, args) from
-    (t, y), k1 = stage(t, y, args) given. Arithmetic only: the compiled path compiles this same function
-    with numba around its compiled stage (a closure over the stage, so numba can cache it)."""
+    """The classical Runge–Kutta step ``step(t, y, h, args, k, out)`` of dy/dt = stage(t, y, args, dy)
+    (the stage writes dy/dt into its last argument) from (t, y): k = (k1, k2, k3, k4, work) buffers of
+    y's shape with k1 = dy/dt at (t, y) already in place; the new state goes into ``out``. Loops over
+    the state's rows with arithmetic only, so the same function serves numpy batches (rows of shape
+    (n,)) and, compiled by numba around its compiled stage, single trajectories without allocation (a
+    closure over the stage, so numba can cache it)."""
 
-    def rk4_step(t, y, h, args, k1):
-        k2 = stage(t + 0.5 * h, y + (0.5 * h) * k1, args)
-        k3 = stage(t + 0.5 * h, y + (0.5 * h) * k2, args)
-        k4 = stage(t + h, y + h * k3, args)
-        return y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+    def rk4_step(t, y, h, args, k, out):
+        k1, k2, k3, k4, work = k
+        rows = y.shape[0]
+        for i in range(rows):
+            work[i] = y[i] + 0.5 * h * k1[i]
+        stage(t + 0.5 * h, work, args, k2)
+        for i in range(rows):
+            work[i] = y[i] + 0.5 * h * k2[i]
+        stage(t + 0.5 * h, work, args, k3)
+        for i in range(rows):
+            work[i] = y[i] + h * k3[i]
+        stage(t + h, work, args, k4)
+        for i in range(rows):
+            out[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
 
     return rk4_step
 
@@ -91,7 +103,8 @@ def fly_rk4(
     t_end = np.full(n, np.nan)
     held = hold(law.command(s, law_state)[0], (n,))
     cols = np.arange(n)
-    rk4_step = rk4_step_for(system.stage)
+    rk4_step = rk4_step_for(system.stage_into)
+    bufs = tuple(np.empty_like(y) for _ in range(5))
     while t < t_max - 1e-12 and active.any():
         step = min(h, t_max - t)
         c, law_state = law.command(s, law_state)
@@ -99,7 +112,9 @@ def fly_rk4(
         k1, f = system.derivative(s, y, held)
         if observer is not None:
             observer(t, y, s, held, f, active)
-        y_new = rk4_step(t, y, step, held, k1)
+        bufs[0][...] = k1
+        y_new = np.empty_like(y)
+        rk4_step(t, y, step, held, bufs, y_new)
         s = system.flight_state(t + step, y_new)
         g_new = _stop_matrix(system, s, limits, user, t + step, y_new)
         hits = _crossings(g_old, g_new, 4) & active[None, :]
@@ -162,9 +177,10 @@ def fly_adaptive(
         s, c = controls_at(t, yy)
         return system.derivative(s, yy, c)[0].ravel()
 
-    def g_all(t, yv):
+    def g_all(t, yv, s=None):
         yy = yv.reshape(k, 1)
-        return _stop_matrix(system, system.flight_state(t, yy), limits, user, t, yy)[:, 0]
+        s = system.flight_state(t, yy) if s is None else s
+        return _stop_matrix(system, s, limits, user, t, yy)[:, 0]
 
     solver = DOP853(fun, 0.0, np.asarray(y0, float), t_max, rtol=rtol, atol=atol)
     times, states, ctrls = [0.0], [np.asarray(y0, float)], [controls_at(0.0, y0.reshape(k, 1))[1]]
@@ -173,7 +189,8 @@ def fly_adaptive(
         if solver.step() is not None:
             raise RuntimeError(f"integration failed: {solver.status}")
         t_old, t_new, dense = solver.t_old, solver.t, solver.dense_output()
-        g_new = g_all(t_new, solver.y)
+        s_new = system.flight_state(t_new, solver.y.reshape(k, 1))
+        g_new = g_all(t_new, solver.y, s_new)
         hits = _crossings(g_old[:, None], g_new[:, None], 4)[:, 0]
         t_stop = t_new
         if hits.any():
@@ -193,5 +210,6 @@ def fly_adaptive(
             break
         g_old = g_new
         # the law state advances once per accepted step, at its end
-        frozen[0] = law.command(system.flight_state(t_new, solver.y.reshape(k, 1)), frozen[0])[1]
+        if not (isinstance(frozen[0], tuple) and not frozen[0]):  # a stateless law has nothing to advance
+            frozen[0] = law.command(s_new, frozen[0])[1]
     return AdaptiveRun(np.array(times), np.stack(states, axis=1), ctrls, code)

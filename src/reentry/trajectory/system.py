@@ -64,11 +64,16 @@ class FlightSystem:
         """dy/dt with the controls held (an RK4 stage)."""
         return self.derivative(self.flight_state(t, y), y, c)[0]
 
+    def stage_into(self, t: float, y: FloatArray, c: Controls, out: FloatArray) -> None:
+        """:meth:`stage` written into ``out``."""
+        out[...] = self.stage(t, y, c)
+
 
 def hold(c: Controls, shape: tuple[int, ...]) -> Controls:
     """The controls as float arrays of the batch's shape (what the integrator holds over a step)."""
 
     def arr(x):
-        return np.array(np.broadcast_to(np.asarray(x, float), shape))
+        x = np.asarray(x, float)
+        return x if x.shape == shape else np.array(np.broadcast_to(x, shape))
 
     return Controls(arr(c.alpha), arr(c.bank), arr(c.throttle), {k: arr(v) for k, v in c.deflections.items()})
