@@ -64,12 +64,7 @@ def fin(
     s = _unit(s - (s @ c) * c)
     n = np.cross(c, s)
     le0 = np.asarray(root_leading_edge, dtype=float)
-    beta = np.linspace(0.0, np.pi, n_chord + 1)
-    xc = 0.5 * (1.0 - np.cos(beta))  # cosine spacing, dense at both edges
-    yt = naca_symmetric_thickness(xc, thickness_ratio)
-    # loop: TE -> upper -> LE -> lower -> (TE), 2 n_chord points, TE shared by both surfaces
-    lx = np.concatenate([xc[::-1], xc[1:-1]])
-    lz = np.concatenate([yt[::-1], -yt[1:-1]])
+    lx, lz = _naca_loop(thickness_ratio, n_chord)
     etas = np.linspace(0.0, 1.0, n_span + 1)
     tan_sweep = math.tan(sweep)
     sections = []
@@ -81,11 +76,27 @@ def fin(
         chord = root_chord + (tip_chord - root_chord) * eta
         le = le0 + eta * span * s + eta * span * tan_sweep * c
         sections.append(le + np.outer(lx * chord, c) + np.outer(lz * chord, n))
+    return _closed_loft(sections, tag)
+
+
+def _naca_loop(thickness_ratio: float, n_chord: int) -> tuple[FloatArray, FloatArray]:
+    """Unit-chord NACA 00tt section as one closed loop (x/c, z/c), 2 ``n_chord`` points: trailing edge,
+    upper surface, leading edge, lower surface (the trailing edge shared by both surfaces)."""
+    beta = np.linspace(0.0, np.pi, n_chord + 1)
+    xc = 0.5 * (1.0 - np.cos(beta))  # cosine spacing, dense at both edges
+    yt = naca_symmetric_thickness(xc, thickness_ratio)
+    lx = np.concatenate([xc[::-1], xc[1:-1]])
+    lz = np.concatenate([yt[::-1], -yt[1:-1]])
+    return lx, lz
+
+
+def _closed_loft(sections: Sequence[FloatArray], tag: str) -> Mesh:
+    """Closed, outward-oriented surface through convex section loops of equal size (each (n, 3)): a
+    quadrilateral grid between consecutive loops, and flat fan caps from the centres of the end loops."""
     n_sections = len(sections)
     pts = np.concatenate(sections)
-    n_loop = lx.size
+    n_loop = sections[0].shape[0]
     side = grid_panels(n_sections, n_loop, wrap_cols=True)
-    # caps: fans from the section centres (a symmetric section is convex)
     centres = [pts[:n_loop].mean(axis=0), pts[-n_loop:].mean(axis=0)]
     i0, i1 = pts.shape[0], pts.shape[0] + 1
     j = np.arange(n_loop)
