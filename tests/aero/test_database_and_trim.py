@@ -15,6 +15,7 @@ from reentry.aero.database import (
     coefficients_from_database,
 )
 from reentry.aero.trim import cm_about, database_equilibria, equilibria, iso_trim_family, trim_control
+from reentry.errors import InputError
 from reentry.geometry import Reference
 
 MN = PressureModel(SurfaceMethods("modified_newtonian", "zero"), base_tags=())
@@ -82,7 +83,9 @@ def test_interpolation_is_exact_at_nodes_and_smooth_option(starship_db):
     ctl = {"front_fin_deg": -45.0, "rear_fin_deg": -30.0}
 
     def node(a):
-        return float(ds["CN"].sel(front_fin_deg=-45.0, rear_fin_deg=-30.0, mach=10.0, alpha_deg=a).squeeze())
+        return float(
+            ds["CN"].sel(front_fin_deg=-45.0, rear_fin_deg=-30.0, mach=10.0, alpha=np.radians(a)).squeeze()
+        )
 
     assert starship_db.interpolate(10.0, np.radians(40.0), 0.0, ctl)["CN"] == pytest.approx(
         node(40.0), rel=1e-12
@@ -99,7 +102,7 @@ def test_interpolation_is_exact_at_nodes_and_smooth_option(starship_db):
     db4 = build_database(FamilyBuilder("starship", COARSE, REF), grid, MN, progress=False)
 
     def cl(a):
-        return float(db4.dataset["CL"].sel(rear_fin_deg=20.0, mach=8.0, alpha_deg=a).squeeze())
+        return float(db4.dataset["CL"].sel(rear_fin_deg=20.0, mach=8.0, alpha=np.radians(a)).squeeze())
 
     smooth = db4.interpolate(8.0, np.radians(30.0), 0.0, {"rear_fin_deg": 20.0}, method="pchip")["CL"]
     assert smooth == pytest.approx(cl(30.0), rel=1e-10)
@@ -185,3 +188,43 @@ def test_database_with_friction_over_altitude():
     assert np.all(extra > 0) and extra[0, 1] > extra[0, 0]
     r = db.interpolate(6.0, 0.0, 0.0, {}, altitude=40e3)
     assert min(cd[0]) < r["CD"] < max(cd[0])
+
+
+def test_axes_are_radians_in_memory_and_in_the_file_degrees_in_the_csv(starship_db, tmp_path):
+    want = np.radians(np.arange(0.0, 181.0, 5.0))
+    np.testing.assert_array_equal(starship_db.alpha, want)
+    np.testing.assert_array_equal(starship_db.beta, [0.0])
+    assert list(starship_db.dataset["CN"].dims) == [
+        "front_fin_deg",
+        "rear_fin_deg",
+        "mach",
+        "alpha",
+        "beta",
+        "altitude_m",
+    ]
+    back = AeroDatabase.load(starship_db.save(tmp_path / "db.nc"))
+    np.testing.assert_array_equal(back.alpha, want)
+    assert back.dataset["alpha"].attrs["units"] == "rad" and back.dataset["beta"].attrs["units"] == "rad"
+    assert json.loads(back.attrs["units"])["alpha"] == "rad"
+    rows = starship_db.to_csv(tmp_path / "db.csv").read_text().splitlines()
+    header = rows[0].split(",")
+    assert header[3:5] == ["alpha_deg", "beta_deg"]
+    assert sorted({float(r.split(",")[3]) for r in rows[1:]}) == list(np.arange(0.0, 181.0, 5.0))
+    ctl = {"front_fin_deg": 0.0, "rear_fin_deg": 0.0}
+    with pytest.raises(InputError, match=r"alpha = 3.4\d+ rad \(200°\) is outside the database range 0 rad"):
+        starship_db.interpolate(10.0, np.radians(200.0), 0.0, ctl)
+
+
+def test_a_file_with_degree_axes_is_read_in_radians(starship_db, tmp_path):
+    ds = starship_db.dataset
+    old = ds.assign_coords(alpha=np.degrees(ds["alpha"].values), beta=np.degrees(ds["beta"].values))
+    old = old.rename({"alpha": "alpha_deg", "beta": "beta_deg"})
+    back = AeroDatabase.load(AeroDatabase(old).save(tmp_path / "old.nc"))
+    np.testing.assert_allclose(back.alpha, starship_db.alpha, rtol=1e-15, atol=0.0)
+    ctl = {"front_fin_deg": -45.0, "rear_fin_deg": -30.0}
+    a = np.radians([12.5, 47.0, 133.0])
+    np.testing.assert_allclose(
+        back.interpolate(10.0, a, 0.0, ctl)["CN"],
+        starship_db.interpolate(10.0, a, 0.0, ctl)["CN"],
+        rtol=1e-12,
+    )

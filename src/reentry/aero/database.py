@@ -165,13 +165,29 @@ def _run_combo(job: _Job, combo: dict[str, float]) -> dict[str, FloatArray]:
     return evaluate_mesh(job.builder(combo), job.grid, job.model, job.friction, job.reference, job.regimes)
 
 
+# Flight axes of the dataset, in order after the control axes; α and β in radians.
+FLIGHT_DIMS = ("mach", "alpha", "beta", "altitude_m")
+# The axis names at the edge (CSV columns, CLI summaries, files of before 0.x), in degrees.
+ANGLE_DIMS_DEG = {"alpha": "alpha_deg", "beta": "beta_deg"}
+UNITS = {
+    "mach": "1",
+    "alpha": "rad",
+    "beta": "rad",
+    "altitude_m": "m",
+    "coefficients": "1, body axes (x fwd, y right, z down); moments about moment_reference_m",
+}
+
+
 @dataclass(frozen=True)
 class AeroDatabase:
     """Coefficients on a labelled grid (an ``xarray.Dataset``) with their metadata.
 
-    Dimensions: the control parameters (in grid order), ``mach``, ``alpha_deg``, ``beta_deg``,
-    ``altitude_m``. Variables: CA, CY, CN, Cl, Cm, Cn (body axes, moments about the stored moment
-    reference point) and CL, CD, CS (wind axes).
+    Dimensions: the control parameters (in grid order, in their own units), ``mach``, ``alpha`` [rad],
+    ``beta`` [rad], ``altitude_m`` [m]; each coordinate has a ``units`` attribute. Variables: CA, CY, CN,
+    Cl, Cm, Cn (body axes, moments about the stored moment reference point) and CL, CD, CS (wind axes).
+    The netCDF file holds the same dataset (α, β in radians); :meth:`to_csv` writes degrees
+    (``alpha_deg``, ``beta_deg`` columns). Files written with degree axes (``alpha_deg``, ``beta_deg``
+    dimensions) are converted on :meth:`load`.
     """
 
     dataset: object  # xarray.Dataset
@@ -194,8 +210,23 @@ class AeroDatabase:
     def control_names(self) -> list[str]:
         return list(json.loads(self.dataset.attrs["controls"]))
 
+    @property
+    def mach(self) -> FloatArray:
+        """The Mach axis, shape (n_mach,)."""
+        return np.asarray(self.dataset["mach"].values, dtype=float)
+
+    @property
+    def alpha(self) -> FloatArray:
+        """The angle-of-attack axis, shape (n_alpha,) [rad]."""
+        return np.asarray(self.dataset["alpha"].values, dtype=float)
+
+    @property
+    def beta(self) -> FloatArray:
+        """The sideslip axis, shape (n_beta,) [rad]."""
+        return np.asarray(self.dataset["beta"].values, dtype=float)
+
     def save(self, path: str | Path) -> Path:
-        """netCDF (classic format through scipy; no netCDF4 library needed)."""
+        """netCDF (classic format through scipy; no netCDF4 library needed), α and β in radians."""
         path = Path(path)
         self.dataset.to_netcdf(path, engine="scipy")
         return path
@@ -217,11 +248,15 @@ class AeroDatabase:
             raise InputError(
                 "", f"{path}: not a reentry aerodynamic database (missing {missing or 'metadata'})"
             )
-        return cls(ds)
+        return cls(_angles_in_radians(ds))
 
     def to_csv(self, path: str | Path) -> Path:
+        """One row per grid point; α and β in degrees (columns ``alpha_deg``, ``beta_deg``)."""
         path = Path(path)
-        self.dataset[list(VARIABLES)].to_dataframe().reset_index().to_csv(path, index=False)
+        table = self.dataset[list(VARIABLES)].to_dataframe().reset_index()
+        for dim in ANGLE_DIMS_DEG:
+            table[dim] = np.round(np.degrees(table[dim].to_numpy(dtype=float)), 9)  # 40, not 39.999…
+        table.rename(columns=ANGLE_DIMS_DEG).to_csv(path, index=False)
         return path
 
     def interpolate(
@@ -235,7 +270,7 @@ class AeroDatabase:
         extrapolation: Extrapolation = "error",
         variables: Sequence[str] = VARIABLES,
     ) -> dict[str, FloatArray]:
-        """Coefficients at arbitrary points (α, β in radians; controls in their own units), broadcast.
+        """Coefficients at arbitrary points (α, β [rad]; controls in their own units), broadcast.
 
         ``method``: linear, or ``pchip`` (smooth, shape-preserving, needs 4+ points per varying axis).
         Outside the grid: ``error`` (default) raises naming the axis, ``clamp`` holds the edge value,
@@ -244,46 +279,16 @@ class AeroDatabase:
         from scipy.interpolate import RegularGridInterpolator
 
         ds = self.dataset
-        controls = dict(controls or {})
-        unknown = [k for k in controls if k not in self.control_names]
-        if unknown:
-            raise InputError("", f"unknown control {unknown[0]!r}; the database has {self.control_names}")
-        query = {
-            "mach": mach,
-            "alpha_deg": np.degrees(alpha),
-            "beta_deg": np.degrees(beta),
-            "altitude_m": altitude,
-        }
-        for k in self.control_names:
-            if k not in controls:
-                raise InputError("", f"control {k!r} is a database axis: give its value")
-            query[k] = controls[k]
+        query = self._query(mach, alpha, beta, controls, altitude)
         dims = list(ds[VARIABLES[0]].dims)
         arrays = np.broadcast_arrays(*(np.asarray(query[d], dtype=float) for d in dims))
         axes, pts = [], []
-        for d, q in zip(dims, arrays, strict=True):
+        for i, (d, q) in enumerate(zip(dims, arrays, strict=True)):
             coord = np.asarray(ds[d].values, dtype=float)
-            if coord.size == 1:
-                if not (np.all(np.isnan(q)) and np.isnan(coord[0])) and not np.allclose(
-                    q, coord[0], equal_nan=True
-                ):
-                    if extrapolation == "error" and not (d == "altitude_m" and np.isnan(coord[0])):
-                        raise InputError(
-                            "", f"{d} = {float(q.flat[0]):g} is off the database's single value {coord[0]:g}"
-                        )
-                continue
-            lo, hi = coord[0], coord[-1]
-            if extrapolation == "error" and (np.nanmin(q) < lo - 1e-9 or np.nanmax(q) > hi + 1e-9):
-                bad = q[(q < lo - 1e-9) | (q > hi + 1e-9)].flat[0]
-                raise InputError(
-                    "",
-                    f"{d} = {bad:g} is outside the database range {lo:g} to {hi:g} "
-                    "(choose extrapolation='clamp' or 'extrapolate')",
-                )
-            if extrapolation == "clamp":
-                q = np.clip(q, lo, hi)
-            axes.append((dims.index(d), coord))
-            pts.append(q)
+            q = _checked_query(d, q, coord, extrapolation)
+            if coord.size > 1:
+                axes.append((i, coord))
+                pts.append(q)
         if method == "pchip":
             few = [dims[i] for i, c in axes if c.size < 4]
             if few:
@@ -292,20 +297,138 @@ class AeroDatabase:
                     f"smooth (pchip) interpolation needs at least 4 grid values on every varying axis; "
                     f"{few[0]} has fewer (use method='linear')",
                 )
+        shape = arrays[0].shape
+        keep = [i for i, _ in axes]
         out = {}
         for v in variables:
             data = np.asarray(ds[v].values, dtype=float)
-            keep = [i for i, _ in axes]
             squeeze = tuple(i for i in range(data.ndim) if i not in keep)
             vals = data.squeeze(axis=squeeze) if squeeze else data
             if not axes:
-                out[v] = np.broadcast_to(vals, arrays[0].shape).copy()
+                out[v] = np.broadcast_to(vals, shape).copy()
                 continue
             interp = RegularGridInterpolator(
                 [c for _, c in axes], vals, method=method, bounds_error=False, fill_value=None
             )
-            out[v] = interp(np.stack([p.ravel() for p in pts], axis=-1)).reshape(arrays[0].shape)
+            out[v] = interp(np.stack([p.ravel() for p in pts], axis=-1)).reshape(shape)
         return out
+
+    def _query(
+        self,
+        mach: ArrayLike,
+        alpha: ArrayLike,
+        beta: ArrayLike,
+        controls: Mapping[str, ArrayLike] | None,
+        altitude: ArrayLike,
+    ) -> dict[str, ArrayLike]:
+        """The query point per dimension name; every control axis must be given, and only those."""
+        controls = dict(controls or {})
+        unknown = [k for k in controls if k not in self.control_names]
+        if unknown:
+            raise InputError("", f"unknown control {unknown[0]!r}; the database has {self.control_names}")
+        query: dict[str, ArrayLike] = {"mach": mach, "alpha": alpha, "beta": beta, "altitude_m": altitude}
+        for k in self.control_names:
+            if k not in controls:
+                raise InputError("", f"control {k!r} is a database axis: give its value")
+            query[k] = controls[k]
+        return query
+
+
+def _angles_in_radians(ds):
+    """``ds`` with α, β axes in radians: files written with degree axes are converted."""
+    for dim, edge in ANGLE_DIMS_DEG.items():
+        if edge in ds.dims and dim not in ds.dims:
+            ds = ds.assign_coords({edge: np.radians(np.asarray(ds[edge].values, dtype=float))})
+            ds = ds.rename({edge: dim})
+            ds.attrs["units"] = json.dumps(UNITS)
+    for dim in FLIGHT_DIMS:
+        if dim in ds.coords:
+            ds[dim].attrs["units"] = UNITS[dim]
+    return ds
+
+
+def _show(dim: str, value: float) -> str:
+    """A value of axis ``dim`` for a message: angles in radians and degrees."""
+    if dim in ANGLE_DIMS_DEG:
+        return f"{value:g} rad ({math.degrees(value):g}°)"
+    return f"{value:g}"
+
+
+def _checked_query(dim: str, q: FloatArray, coord: FloatArray, extrapolation: Extrapolation) -> FloatArray:
+    """The query values ``q`` of axis ``dim`` (grid values ``coord``), refused or clamped outside it."""
+    if coord.size == 1:
+        single = (np.all(np.isnan(q)) and np.isnan(coord[0])) or np.allclose(q, coord[0], equal_nan=True)
+        if not single and extrapolation == "error" and not (dim == "altitude_m" and np.isnan(coord[0])):
+            raise InputError(
+                "",
+                f"{dim} = {_show(dim, float(q.flat[0]))} is off the database's single value "
+                f"{_show(dim, float(coord[0]))}",
+            )
+        return q
+    lo, hi = coord[0], coord[-1]
+    # slack for round-off in the caller's values: 1e-9 of the axis unit
+    if extrapolation == "error" and (np.nanmin(q) < lo - 1e-9 or np.nanmax(q) > hi + 1e-9):
+        bad = float(q[(q < lo - 1e-9) | (q > hi + 1e-9)].flat[0])
+        raise InputError(
+            "",
+            f"{dim} = {_show(dim, bad)} is outside the database range {_show(dim, lo)} to {_show(dim, hi)} "
+            "(choose extrapolation='clamp' or 'extrapolate')",
+        )
+    if extrapolation == "clamp":
+        return np.clip(q, lo, hi)
+    return q
+
+
+def _evaluate_combos(
+    job: _Job, combos: list[dict[str, float]], workers: int, ckpt: Path | None, progress: bool
+) -> list[dict[str, FloatArray]]:
+    """Coefficients of every control combination, in order; finished ones are read from and written to
+    the checkpoint folder ``ckpt``."""
+    from rich.progress import Progress
+
+    if ckpt is not None:
+        ckpt.mkdir(parents=True, exist_ok=True)
+    results: dict[int, dict[str, FloatArray]] = {}
+    todo = []
+    for k in range(len(combos)):
+        f = ckpt / f"combo_{k:06d}.npz" if ckpt else None
+        if f is not None and f.is_file():
+            with np.load(f) as z:
+                results[k] = {n: z[n] for n in z.files}
+        else:
+            todo.append(k)
+
+    def done(k: int, res: dict[str, FloatArray]) -> None:
+        results[k] = res
+        if ckpt is not None:
+            tmp = ckpt / f"combo_{k:06d}.tmp.npz"
+            np.savez(tmp, **res)
+            tmp.replace(ckpt / f"combo_{k:06d}.npz")
+
+    with Progress(disable=not progress, transient=True) as bar:
+        task = bar.add_task("aerodynamic database", total=len(combos), completed=len(combos) - len(todo))
+        if workers > 1 and len(todo) > 1:
+            with ProcessPoolExecutor(max_workers=workers) as pool:
+                for k, res in zip(
+                    todo, pool.map(_run_combo, [job] * len(todo), [combos[k] for k in todo]), strict=True
+                ):
+                    done(k, res)
+                    bar.advance(task)
+        else:
+            for k in todo:
+                done(k, _run_combo(job, combos[k]))
+                bar.advance(task)
+    return [results[k] for k in range(len(combos))]
+
+
+def _wind_axes(data: dict[str, FloatArray], alpha: FloatArray, beta: FloatArray) -> None:
+    """Add CL, CD, CS to ``data`` (arrays ``(..., n_alpha, n_beta, n_altitude)``; α, β [rad])."""
+    a = alpha.reshape(-1, 1, 1)
+    b = beta.reshape(1, -1, 1)
+    ca, cy, cn = data["CA"], data["CY"], data["CN"]
+    data["CL"] = cn * np.cos(a) - ca * np.sin(a)
+    data["CD"] = ca * np.cos(a) * np.cos(b) - cy * np.sin(b) + cn * np.sin(a) * np.cos(b)
+    data["CS"] = ca * np.cos(a) * np.sin(b) + cy * np.cos(b) + cn * np.sin(a) * np.sin(b)
 
 
 def build_database(
@@ -335,40 +458,7 @@ def build_database(
     ref = reference or builder(combos[0]).reference
     job = _Job(builder, grid, model, friction, ref, regimes)
     ckpt = Path(checkpoint) if checkpoint is not None else None
-    if ckpt is not None:
-        ckpt.mkdir(parents=True, exist_ok=True)
-    results: dict[int, dict[str, FloatArray]] = {}
-    todo = []
-    for k in range(len(combos)):
-        f = ckpt / f"combo_{k:06d}.npz" if ckpt else None
-        if f is not None and f.is_file():
-            with np.load(f) as z:
-                results[k] = {n: z[n] for n in z.files}
-        else:
-            todo.append(k)
-
-    def done(k: int, res: dict[str, FloatArray]) -> None:
-        results[k] = res
-        if ckpt is not None:
-            tmp = ckpt / f"combo_{k:06d}.tmp.npz"
-            np.savez(tmp, **res)
-            tmp.replace(ckpt / f"combo_{k:06d}.npz")
-
-    from rich.progress import Progress
-
-    with Progress(disable=not progress, transient=True) as bar:
-        task = bar.add_task("aerodynamic database", total=len(combos), completed=len(combos) - len(todo))
-        if workers > 1 and len(todo) > 1:
-            with ProcessPoolExecutor(max_workers=workers) as pool:
-                for k, res in zip(
-                    todo, pool.map(_run_combo, [job] * len(todo), [combos[k] for k in todo]), strict=True
-                ):
-                    done(k, res)
-                    bar.advance(task)
-        else:
-            for k in todo:
-                done(k, _run_combo(job, combos[k]))
-                bar.advance(task)
+    results = _evaluate_combos(job, combos, workers, ckpt, progress)
 
     names = list(grid.controls)
     cshape = tuple(len(v) for v in grid.controls.values())
@@ -376,22 +466,16 @@ def build_database(
     coords.update(
         {
             "mach": np.asarray(grid.mach),
-            "alpha_deg": np.round(np.degrees(grid.alpha), 9),  # exact labels for .sel()
-            "beta_deg": np.round(np.degrees(grid.beta), 9),
+            "alpha": np.asarray(grid.alpha),
+            "beta": np.asarray(grid.beta),
             "altitude_m": np.asarray(grid.altitude if grid.altitude is not None else (np.nan,)),
         }
     )
-    dims = [*names, "mach", "alpha_deg", "beta_deg", "altitude_m"]
-    data = {}
-    for v in ("CA", "CY", "CN", "Cl", "Cm", "Cn"):
-        stack = np.stack([results[k][v] for k in range(len(combos))])
-        data[v] = stack.reshape(cshape + grid.flight_shape)
-    a = np.deg2rad(coords["alpha_deg"]).reshape(-1, 1, 1)
-    b = np.deg2rad(coords["beta_deg"]).reshape(1, -1, 1)
-    ca, cy, cn = data["CA"], data["CY"], data["CN"]
-    data["CL"] = cn * np.cos(a) - ca * np.sin(a)
-    data["CD"] = ca * np.cos(a) * np.cos(b) - cy * np.sin(b) + cn * np.sin(a) * np.cos(b)
-    data["CS"] = ca * np.cos(a) * np.sin(b) + cy * np.cos(b) + cn * np.sin(a) * np.sin(b)
+    data = {
+        v: np.stack([r[v] for r in results]).reshape(cshape + grid.flight_shape)
+        for v in ("CA", "CY", "CN", "Cl", "Cm", "Cn")
+    }
+    _wind_axes(data, coords["alpha"], coords["beta"])
     attrs = {
         "reentry_version": __version__,
         "reference_area_m2": ref.area,
@@ -402,19 +486,12 @@ def build_database(
         "methods": json.dumps(_describe(model)),
         "friction": json.dumps(None if friction is None else friction.__dict__),
         "regimes": json.dumps(None if regimes is None else _describe_regimes(regimes)),
-        "units": json.dumps(
-            {
-                "mach": "1",
-                "alpha_deg": "deg",
-                "beta_deg": "deg",
-                "altitude_m": "m",
-                "coefficients": "1, body axes (x fwd, y right, z down); moments about moment_reference_m",
-            }
-        ),
+        "units": json.dumps(UNITS),
     }
     attrs.update({k: str(v) for k, v in (metadata or {}).items()})
+    dims = [*names, *FLIGHT_DIMS]
     ds = xr.Dataset({v: (dims, data[v]) for v in VARIABLES}, coords=coords, attrs=attrs)
-    return AeroDatabase(ds)
+    return AeroDatabase(_angles_in_radians(ds))
 
 
 def _describe(model: PressureModel) -> dict:

@@ -85,7 +85,7 @@ def database_equilibria(
     db: AeroDatabase, mach: float, x_cg: float, controls: Mapping[str, float], alpha: ArrayLike | None = None
 ) -> list[Equilibrium]:
     """Equilibria over the database's α range (or the given α [rad]) for fixed controls."""
-    a = np.radians(db.dataset["alpha_deg"].values) if alpha is None else np.asarray(alpha, dtype=float)
+    a = db.alpha if alpha is None else np.asarray(alpha, dtype=float)
     return equilibria(a, _pitch_curve(db, mach, a, controls, x_cg)["Cm_cg"])
 
 

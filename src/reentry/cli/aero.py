@@ -188,7 +188,7 @@ def _cmd_aero(args: argparse.Namespace) -> int:
 
 
 def _cmd_aerodb(args: argparse.Namespace) -> int:
-    from reentry.aero.database import FamilyBuilder, Grid, build_database, file_hash
+    from reentry.aero.database import ANGLE_DIMS_DEG, FamilyBuilder, Grid, build_database, file_hash
     from reentry.cases.build import pressure_models
     from reentry.geometry import get_family
 
@@ -231,7 +231,9 @@ def _cmd_aerodb(args: argparse.Namespace) -> int:
         progress=sys.stderr.isatty(),
         regimes=regimes,
     )
-    out = {"database": str(db.save(args.output)), "dims": {k: int(v) for k, v in db.dataset.sizes.items()}}
+    # axis sizes under the grid file's names (alpha_deg, beta_deg); the file itself holds radians
+    dims = {ANGLE_DIMS_DEG.get(k, k): int(v) for k, v in db.dataset.sizes.items()}
+    out = {"database": str(db.save(args.output)), "dims": dims}
     if args.csv is not None:
         out["csv"] = str(db.to_csv(args.csv))
     print(json.dumps(out, indent=2) if args.json else "\n".join(f"{k}: {v}" for k, v in out.items()))
