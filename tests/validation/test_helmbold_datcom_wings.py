@@ -1,5 +1,6 @@
-"""Validation of the subsonic panel method (reentry.aero.potential) against closed forms and published
-lifting-surface results. Sources and tolerances are stated in each test."""
+"""The subsonic panel method on wings against Helmbold's lifting-surface formula and the DATCOM lift
+slopes (rectangular, elliptic and slender delta planforms; Prandtl–Glauert and Göthert compressibility).
+Sources and tolerances are stated in each test."""
 
 import math
 
@@ -7,55 +8,8 @@ import numpy as np
 import pytest
 
 from reentry.aero import FlightConditions
-from reentry.aero.lowspeed import touchdown_speed
 from reentry.aero.potential import PotentialSolver, compressible_cp, potential_coefficients
-from reentry.geometry.primitives import ellipsoid, sphere, wing
-
-
-def _sphere_cp_error(n_theta):
-    m = sphere(1.0, n_theta)
-    sol = PotentialSolver(m).solve([[1.0, 0.0, 0.0]])
-    c = m.centroids - np.array([1.0, 0.0, 0.0])
-    cos = -c[:, 0] / np.linalg.norm(c, axis=1)
-    exact = 1.0 - 2.25 * (1.0 - cos**2)  # Lamb: C_p = 1 − (9/4) sin²θ
-    return np.abs(sol.cp[0] - exact).max(), m
-
-
-def test_sphere_cp_lamb_closed_form_and_dalembert():
-    """Sphere in incompressible flow: C_p = 1 − (9/4) sin²θ (Lamb, Hydrodynamics §92). At 48 panels around
-    the worst panel is within 2 % of the C_p range's largest magnitude (1.25); the error falls at least
-    3× per doubling (second order); the drag is zero (d'Alembert)."""
-    e24, _ = _sphere_cp_error(24)
-    e48, m = _sphere_cp_error(48)
-    assert e48 < 0.02 * 1.25
-    assert e48 < e24 / 3.0
-    s = PotentialSolver(m)
-    c = potential_coefficients(s, FlightConditions.grid(0.01, np.radians([0.0, 10.0])))
-    assert np.all(np.abs(c.CD) < 1e-8) and np.all(np.abs(c.CL) < 1e-8)
-
-
-def test_prolate_spheroid_6to1_surface_speed_lamb():
-    """Prolate spheroid, axes 6:1, at α = 0 and 10°: on an ellipsoid the surface velocity is the tangential
-    part of the uniform vector (U_x/(1 − α₀/2), U_y,z/(1 − β₀/2)) with Lamb's constants (Hydrodynamics
-    §115; α₀ + 2β₀ = 2). Away from the two pole caps (|x − a| < 0.9 a) the speed is within 0.5 % of V∞."""
-    a, b = 3.0, 0.5
-    e = math.sqrt(1.0 - (b / a) ** 2)
-    log = math.log((1.0 + e) / (1.0 - e))
-    a0 = 2.0 * (1.0 - e**2) / e**3 * (0.5 * log - e)
-    b0 = 1.0 / e**2 - (1.0 - e**2) / (2.0 * e**3) * log
-    assert a0 + 2.0 * b0 == pytest.approx(2.0, abs=1e-12)
-    m = ellipsoid((a, b, b), 32)
-    s = PotentialSolver(m)
-    c = m.centroids - np.array([a, 0.0, 0.0])
-    nrm = c / np.array([a**2, b**2, b**2])
-    nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
-    body = np.abs(c[:, 0]) < 0.9 * a
-    for alpha in (0.0, 10.0):
-        d = FlightConditions.grid(0.5, math.radians(alpha)).flow_directions()
-        u = d[0] * np.array([1 / (1 - a0 / 2), 1 / (1 - b0 / 2), 1 / (1 - b0 / 2)])
-        exact = np.linalg.norm(u - (nrm @ u)[:, None] * nrm, axis=1)
-        got = np.linalg.norm(s.solve(d).velocity[0], axis=1)
-        assert np.abs(got - exact)[body].max() < 0.005
+from reentry.geometry.primitives import wing
 
 
 @pytest.fixture(scope="module")
@@ -122,44 +76,6 @@ def test_prandtl_glauert_scales_the_incompressible_loads(rectangular):
     assert kt < compressible_cp(-0.5, 0.6) < -0.5
     with pytest.raises(ValueError, match="subsonic"):
         potential_coefficients(s, FlightConditions.grid(0.97, 0.0))
-
-
-def test_glider_landing_touchdown_speed_000():
-    """000 glider (default configuration B, 12,105 kg): subsonic L/D at the landing waypoint (000 Table 1,
-    waypoint 4: Mach 0.3, α = 10°) with friction, and the touchdown speed that lift at that α gives at
-    sea level, against 000's constraint V_td ≤ 110 m/s."""
-    from reentry.aero.regimes import MultiRegimeModel
-    from reentry.config import load_case
-    from reentry.geometry import vehicle_mesh
-
-    case = load_case("examples/vehicles/glider.toml")
-    mesh = vehicle_mesh(case.vehicle.family, {**case.vehicle.parameters, "panel_size_m": 0.2})
-    c = MultiRegimeModel(mesh).coefficients(FlightConditions.grid(0.3, np.radians([0.0, 10.0]), 0.0, 0.0))
-    v_td = float(touchdown_speed(case.vehicle.mass_kg, mesh.reference.area, c.CL[1]))
-    assert 3.0 < c.L_over_D[1] < 10.0  # a lifting body of aspect ratio 1.6
-    assert c.CL[1] > c.CL[0] > 0.0  # the flat bottom gives lift at zero incidence
-    assert 70.0 < v_td < 110.0
-
-
-def test_glider_entry_to_touchdown_000():
-    """000 §3.5 entry flown to the ground on one multi-regime table (examples/cases/landing_000_glider.toml):
-    the touchdown speed meets 000's V_td ≤ 110 m/s, dynamic pressure stays under its 14 kPa and the load
-    factor under 2.5 g (000 §3.6 constraints, as flown here: γ = −1°, bank 30°), and the load factor
-    passes the transonic blend without a jump (003 saw spikes from a discontinuous model)."""
-    from pathlib import Path
-
-    from reentry.cases.flight import run_simulation
-    from reentry.config import load_case
-
-    path = Path(__file__).resolve().parents[2] / "examples" / "cases" / "landing_000_glider.toml"
-    tr = run_simulation(load_case(path), path.parent, str(path))
-    assert tr.stop_reason == "altitude floor"
-    assert 60.0 < tr.speed[-1] <= 110.0
-    assert tr.dynamic_pressure.max() < 14e3 and tr.load_factor.max() < 2.5
-    band = (tr.mach > 0.6) & (tr.mach < 1.5)
-    assert band.sum() > 50
-    rate = np.abs(np.diff(tr.load_factor[band]) / np.diff(tr.time[band]))
-    assert rate.max() < 0.1  # g/s: a smooth passage, no step
 
 
 def _lift(model, mach, alpha_deg=3.0):

@@ -1,18 +1,15 @@
-"""Inclination methods against closed-form and published values.
+"""Newtonian and oblique-shock inclination methods against closed forms.
 
 - Newtonian flat plate: C_N = 2 sin²α (exact).
 - Sphere, modified Newtonian: C_D = C_p,max / 2 (Anderson, Hypersonic and High-Temperature Gas
   Dynamics, §3.3), C_p,max(γ=1.4, M→∞) = 1.8394; 0.5 % on a fine mesh, error falling with refinement.
 - Tangent wedge equal to the exact oblique shock (θ–β–M relation solved independently) to 1e-6.
-- Cones: Taylor–Maccoll against Sims (1964) NASA SP-3004 (data/sims_sp3004.csv).
 """
 
 from __future__ import annotations
 
-import csv
 import itertools
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -21,8 +18,7 @@ from scipy.optimize import brentq
 from reentry.aero import FlightConditions, PressureModel, SurfaceMethods, inclination_coefficients
 from reentry.aero.gas import cp_max, cp_max_limit
 from reentry.aero.pressure import panel_cp
-from reentry.aero.taylor_maccoll import cone_table, solve_cone
-from reentry.geometry.primitives import cone, flat_plate, sphere, wedge
+from reentry.geometry.primitives import flat_plate, sphere, wedge
 
 NO_BASE = ()
 
@@ -90,32 +86,3 @@ def test_wedge_mesh_surface_pressure_is_the_oblique_shock_value():
 
     cp = pressure_coefficients(w, FlightConditions.grid(4.0, 0.0), model)[0]
     assert np.allclose(cp[w.tag_mask("upper")], _exact_wedge_cp(4.0, math.radians(10.0)), atol=1e-6)
-
-
-def _sims():
-    with (Path(__file__).parent / "data" / "sims_sp3004.csv").open() as fh:
-        return list(csv.DictReader(row for row in fh if not row.startswith("#")))
-
-
-@pytest.mark.parametrize("row", _sims(), ids=lambda r: f"M{r['mach']}-{r['cone_angle_deg']}deg")
-def test_taylor_maccoll_against_sims_sp3004(row):
-    m, c = float(row["mach"]), math.radians(float(row["cone_angle_deg"]))
-    sol = solve_cone(m, c)
-    # Sims's Mach numbers are nominal (set through the shock angle), hence 1e-4 rather than round-off
-    assert sol.shock_angle == pytest.approx(float(row["shock_angle_rad"]), rel=1e-4)
-    if row["pressure_ratio"]:
-        assert sol.pressure_ratio == pytest.approx(float(row["pressure_ratio"]), rel=2e-4)
-    cp_ref = float(row["cp"]) if row["cp"] else (float(row["pressure_ratio"]) - 1) / (0.7 * m**2)
-    assert sol.cp == pytest.approx(cp_ref, rel=5e-3)
-    # the shipped table used by the tangent-cone method, within 1 %
-    assert float(cone_table()(m, c)) == pytest.approx(cp_ref, rel=1e-2)
-
-
-def test_cone_mesh_at_zero_incidence_carries_the_cone_pressure():
-    """A sharp cone at α = 0 with the tangent-cone method: C_A (on base area) equals the cone C_p."""
-    body = cone(1.0, math.tan(math.radians(15.0)), 96)
-    model = PressureModel(SurfaceMethods("tangent_cone", "zero"), base_tags=("base",))
-    c = inclination_coefficients(body, FlightConditions.grid(2.0, 0.0), model)
-    from reentry.aero.pressure import base_cp
-
-    assert c.CA[0] - (-base_cp(2.0)) == pytest.approx(0.2022339, rel=0.01)  # Sims Table 9
