@@ -16,9 +16,8 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np
 
-from reentry.config.schema import EntryState
 from reentry.guidance import Schedule
-from reentry.trajectory import StopConditions, TableAero, VehicleModel, simulate
+from reentry.trajectory import EntryState, StopConditions, TableAero, VehicleModel, simulate
 from reentry.trajectory.fast import atmosphere_table, fast_simulate
 from reentry.trajectory.montecarlo import Dispersions, monte_carlo
 

@@ -5,10 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from reentry.config.schema import EntryState
 from reentry.guidance import ConstantAttitude, DragTracking, Schedule
 from reentry.trajectory import (
     ConstantAero,
+    EntryState,
     SimulationOptions,
     StopConditions,
     TableAero,

@@ -6,13 +6,13 @@ import numpy as np
 import pytest
 
 from reentry.atmosphere import US76_ATMOSPHERE
-from reentry.config.schema import EntryState
 from reentry.guidance import ConstantAttitude
 from reentry.planet import EARTH
 from reentry.thermal import SuttonGraves
 from reentry.trajectory import (
     ConstantAero,
     Controls,
+    EntryState,
     Propulsion,
     SimulationOptions,
     StopConditions,

@@ -15,11 +15,11 @@ import numpy as np
 import pytest
 
 from reentry.atmosphere import ExponentialAtmosphere
-from reentry.config.schema import EntryState
 from reentry.planet import EARTH, Planet
 from reentry.trajectory import (
     ConstantAero,
     Controls,
+    EntryState,
     SimulationOptions,
     StopConditions,
     VehicleModel,

@@ -23,13 +23,13 @@ import numpy as np
 import pytest
 
 from reentry.atmosphere import US76_ATMOSPHERE
-from reentry.config.schema import EntryState
 from reentry.planet import EARTH
 from reentry.thermal.heating import stagnation_heat_flux
 from reentry.thermal.stagnation import SuttonGraves
 from reentry.trajectory import (
     ConstantAero,
     Controls,
+    EntryState,
     SimulationOptions,
     StopConditions,
     VehicleModel,

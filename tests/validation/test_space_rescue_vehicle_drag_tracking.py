@@ -15,10 +15,16 @@ import numpy as np
 import pytest
 
 from reentry.atmosphere import US76_ATMOSPHERE, PerturbedAtmosphere
-from reentry.config.schema import EntryState
 from reentry.guidance import ConstantAttitude, DragTracking, LateralLogic
 from reentry.planet import EARTH
-from reentry.trajectory import ConstantAero, SimulationOptions, StopConditions, VehicleModel, simulate
+from reentry.trajectory import (
+    ConstantAero,
+    EntryState,
+    SimulationOptions,
+    StopConditions,
+    VehicleModel,
+    simulate,
+)
 
 VEHICLE = VehicleModel(7000.0, 20.25, ConstantAero(0.5, 0.5))  # 003 baseline mass 7000 kg, S = 20.25 m²
 INIT = EntryState(120e3, 7600.0, math.radians(-1.8), math.radians(51.6), 0.0, 0.0)

@@ -12,10 +12,17 @@ import pytest
 
 from reentry.aero.database import Grid, evaluate_mesh
 from reentry.aero.model import PressureModel, SurfaceMethods
-from reentry.config.schema import EntryState
 from reentry.geometry import Reference, build_family
 from reentry.planet import EARTH
-from reentry.trajectory import Controls, SimulationOptions, StopConditions, TableAero, VehicleModel, simulate
+from reentry.trajectory import (
+    Controls,
+    EntryState,
+    SimulationOptions,
+    StopConditions,
+    TableAero,
+    VehicleModel,
+    simulate,
+)
 
 MN = PressureModel(SurfaceMethods("modified_newtonian", "zero"), base_tags=())
 REF = Reference(64.0, 9.0, (25.0, 0.0, 0.0), 9.0)
