@@ -10,6 +10,7 @@ from reentry.cases import build
 from reentry.config import CaseFile, CaseFileError
 from reentry.geometry.vehicle import Vehicle
 from reentry.mdo import (
+    Evaluation,
     EvaluationOptions,
     FlightInputs,
     Mission,
@@ -65,15 +66,28 @@ def case_aero(design: VehicleDesign, vehicle: Vehicle, options: EvaluationOption
     return design.aero_table if design.aero_table is not None else flight_aero(vehicle, options.aero)
 
 
+def case_evaluation(
+    case: CaseFile,
+    base_dir: str | Path,
+    source: str = "<case>",
+    overrides: Mapping[str, float] | None = None,
+    tps: bool = False,
+) -> Evaluation:
+    """The case's design through the analysis chain (with TPS design when ``tps``); core errors reported
+    at the case file's keys."""
+    need_flight(case, source)
+    design, vehicle = case_vehicle(case, base_dir, source, overrides)
+    mission = build.mission(case, base_dir, source)
+    options = build.evaluation_options(case, source, tps=tps)
+    with build.case_key(source, "vehicle"):
+        return evaluate(design, mission, options, vehicle)
+
+
 def run_simulation(
     case: CaseFile, base_dir: str | Path, source: str = "<case>", overrides: Mapping[str, float] | None = None
 ) -> Trajectory:
     """One flight of the case (``reentry simulate``): the chain's evaluation without heating/TPS."""
-    need_flight(case, source)
-    design, vehicle = case_vehicle(case, base_dir, source, overrides)
-    mission = build.mission(case, base_dir, source)
-    with build.case_key(source, "vehicle"):
-        return evaluate(design, mission, build.evaluation_options(case, source), vehicle).trajectory
+    return case_evaluation(case, base_dir, source, overrides).trajectory
 
 
 def run_monte_carlo(

@@ -9,11 +9,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from reentry.cases import build
-from reentry.cases.flight import case_aero, case_vehicle, need_flight
+from reentry.cases.flight import case_aero, case_evaluation, case_vehicle, need_flight
 from reentry.config import CaseFile
 from reentry.corridor.boundaries import Corridor
 from reentry.geometry.mesh import Mesh
-from reentry.mdo import Evaluation, evaluate
+from reentry.mdo import Evaluation
 from reentry.mdo.chain import corridor_of, vehicle_model
 from reentry.thermal.design import TPSDesign
 from reentry.trajectory.result import Trajectory
@@ -50,12 +50,7 @@ def run_heating(
     case: CaseFile, base_dir: str | Path, source: str = "<case>", overrides: Mapping[str, float] | None = None
 ) -> HeatingRun:
     """Fly the case's mission and design the TPS along it (``overrides``: family parameters, ``--set``)."""
-    need_flight(case, source)
-    design, vehicle = case_vehicle(case, base_dir, source, overrides)
-    mission = build.mission(case, base_dir, source)
-    options = build.evaluation_options(case, source, tps=True)
-    with build.case_key(source, "vehicle"):
-        return HeatingRun(evaluate(design, mission, options, vehicle))
+    return HeatingRun(case_evaluation(case, base_dir, source, overrides, tps=True))
 
 
 def run_corridor(case: CaseFile, base_dir: str | Path, source: str = "<case>") -> Corridor:
