@@ -89,6 +89,11 @@ class MaterialCheck:
     def ok(self) -> bool:
         return self.max_surface_temperature <= self.limit
 
+    @property
+    def margin(self) -> float:
+        """Use limit less the hottest wall [K] (negative: over the limit)."""
+        return self.limit - self.max_surface_temperature
+
 
 @dataclass(frozen=True)
 class TPSDesign:
@@ -98,7 +103,9 @@ class TPSDesign:
     [W/m²] and ``heat_load`` [J/m²] received at the wall's own temperature, ``max_surface_temperature`` and
     ``max_structure_temperature`` [K]. Stagnation point: ``time`` (n_t,) [s], ``stagnation_temperature``
     (n_t,) [K], peak flux at its wall, cold-wall peak, heat load. ``sizing_feasible``: ``None`` when not
-    sized. ``cabin_temperature`` and the lower-surface point's histories where a cabin is modelled."""
+    sized; then ``zone_thickness`` [m] per heat-load zone, lightest-loaded first (NaN: no thickness up to
+    the bound protects it). ``cabin_temperature`` and the lower-surface point's histories where a cabin is
+    modelled."""
 
     time: FloatArray
     thickness: FloatArray
@@ -116,6 +123,7 @@ class TPSDesign:
     options: TPSOptions
     sized_zones: int = 0
     sizing_feasible: bool | None = None
+    zone_thickness: tuple[float, ...] = ()
     cabin_temperature: FloatArray | None = None
     lower_surface_temperature: FloatArray | None = None
     lower_structure_temperature: FloatArray | None = None
@@ -124,6 +132,11 @@ class TPSDesign:
     def mass(self) -> float:
         """TPS mass [kg] (unsized zones counted at the sizing's upper bound)."""
         return float(sum(m.mass for m in self.materials))
+
+    @property
+    def structure_margin(self) -> float:
+        """Structure (bondline) limit less the hottest structure [K] (negative: over the limit)."""
+        return self.options.structure_limit_K - float(self.max_structure_temperature.max())
 
     @property
     def peak_stagnation_temperature(self) -> float:
@@ -166,6 +179,7 @@ class TPSDesign:
             "max_surface_temperature_K": float(self.max_surface_temperature.max()),
             "max_structure_temperature_K": float(self.max_structure_temperature.max()),
             "structure_limit_K": o.structure_limit_K if o.structure else None,
+            "structure_margin_K": self.structure_margin if o.structure else None,
             "fixed_temperature_leeward_panels": int(self.fixed_temperature.sum()),
             "nose_material_limit_ok": self.nose_material_ok,
             "wall_model": o.wall_model,
@@ -188,6 +202,7 @@ class TPSDesign:
         if self.sizing_feasible is not None:
             out["sized_zones"] = self.sized_zones
             out["sizing_feasible"] = self.sizing_feasible
+            out["zone_thickness_m"] = list(self.zone_thickness)
             if not self.sizing_feasible:
                 out["sizing_reason"] = (
                     f"no body thickness up to {UNSIZED_THICKNESS} m keeps the structure below its limit in "
@@ -310,7 +325,7 @@ def _march_panels(mesh, options, loads: _Loads, nose, fixed, thick) -> _PanelMar
     return _PanelMarch(surf, back, peak, load)
 
 
-def _size_zones(options, loads: _Loads, nose, load, thick) -> tuple[int, bool]:
+def _size_zones(options, loads: _Loads, nose, load, thick) -> tuple[int, bool, tuple[float, ...]]:
     """Size the body insulation per heat-load zone (equal panel counts by heat load) on each zone's most
     heated panel; writes the zone thicknesses into ``thick``."""
     o = options
@@ -330,7 +345,7 @@ def _size_zones(options, loads: _Loads, nose, load, thick) -> tuple[int, bool]:
     )
     for z, th in zip(zones, sizing.thickness, strict=True):
         thick[z] = th
-    return len(zones), bool(sizing.feasible.all())
+    return len(zones), bool(sizing.feasible.all()), tuple(float(th) for th in sizing.thickness)
 
 
 def _cabin(mesh, options, loads: _Loads, nose, thick):
@@ -361,7 +376,9 @@ def design_tps(mesh: Mesh, heat: PanelHeating, options: TPSOptions) -> TPSDesign
     # 000 §3.5: leeward panels (leeward at every time) may be held at a fixed wall temperature instead
     fixed = ~windward if o.leeward_temperature_K is not None else np.zeros_like(nose)
     panels = _march_panels(mesh, o, loads, nose, fixed, thick)
-    zones, feasible = _size_zones(o, loads, nose, panels.load, thick) if o.size else (0, None)
+    zones, feasible, zone_thickness = (
+        _size_zones(o, loads, nose, panels.load, thick) if o.size else (0, None, ())
+    )
     cabin_t, lower_surface, lower_structure = _cabin(mesh, o, loads, nose, thick)
     counted = np.nan_to_num(thick, nan=UNSIZED_THICKNESS)
     checks = tuple(
@@ -393,6 +410,7 @@ def design_tps(mesh: Mesh, heat: PanelHeating, options: TPSOptions) -> TPSDesign
         options=o,
         sized_zones=zones,
         sizing_feasible=feasible,
+        zone_thickness=zone_thickness,
         cabin_temperature=cabin_t,
         lower_surface_temperature=lower_surface,
         lower_structure_temperature=lower_structure,
