@@ -63,19 +63,6 @@ class Grid:
             self, "controls", {k: tuple(float(x) for x in v) for k, v in self.controls.items()}
         )
 
-    @classmethod
-    def from_spec(cls, spec) -> Grid:
-        """From a case file's ``[grid]`` (degrees at the file surface)."""
-        ax = spec.axis
-        alt = ax(spec.altitude_m)
-        return cls(
-            tuple(ax(spec.mach)),
-            tuple(math.radians(a) for a in ax(spec.alpha_deg)),
-            tuple(math.radians(b) for b in ax(spec.beta_deg)),
-            tuple(alt) if alt else None,
-            {k: tuple(ax(v)) for k, v in spec.controls.items()},
-        )
-
     def combos(self) -> list[dict[str, float]]:
         names = list(self.controls)
         return [dict(zip(names, vals, strict=True)) for vals in itertools.product(*self.controls.values())]

@@ -16,13 +16,22 @@ from pathlib import Path
 
 import numpy as np
 
+from reentry.aero.database import Grid
 from reentry.aero.model import FrictionModel, PressureModel, SurfaceMethods, sim_preset
 from reentry.aero.options import PotentialOptions, RegimeBand, RegimeOptions
 from reentry.atmosphere.base import Atmosphere, PerturbedAtmosphere, TabulatedMultiplier
 from reentry.atmosphere.simple import ExponentialAtmosphere, TabulatedAtmosphere
 from reentry.atmosphere.us76 import US76_ATMOSPHERE
 from reentry.config import CaseFile, CaseFileError
-from reentry.config.schema import AeroSpec, AtmosphereSpec, MissionSpec, PlanetSpec, ThermalSpec, VehicleSpec
+from reentry.config.schema import (
+    AeroSpec,
+    AtmosphereSpec,
+    GridSpec,
+    MissionSpec,
+    PlanetSpec,
+    ThermalSpec,
+    VehicleSpec,
+)
 from reentry.corridor.setup import CorridorLimits
 from reentry.errors import InputError
 from reentry.geometry.families import ReferenceOverride
@@ -87,6 +96,19 @@ def pressure_models(spec: AeroSpec) -> tuple[PressureModel, FrictionModel | None
     model = PressureModel(default, per_tag, tuple(spec.base_tags), spec.gamma, spec.effective_gamma)
     friction = FrictionModel(spec.wall_temperature_K, spec.transition_reynolds) if spec.friction else None
     return model, friction
+
+
+def grid(spec: GridSpec) -> Grid:
+    """An aerodynamic database's axes from a case file's ``[grid]`` (degrees at the file surface)."""
+    ax = spec.axis
+    alt = ax(spec.altitude_m)
+    return Grid(
+        tuple(ax(spec.mach)),
+        tuple(deg2rad(a) for a in ax(spec.alpha_deg)),
+        tuple(deg2rad(b) for b in ax(spec.beta_deg)),
+        tuple(alt) if alt else None,
+        {k: tuple(ax(v)) for k, v in spec.controls.items()},
+    )
 
 
 def regime_options(spec: AeroSpec) -> RegimeOptions:

@@ -188,7 +188,8 @@ def _cmd_aero(args: argparse.Namespace) -> int:
 
 
 def _cmd_aerodb(args: argparse.Namespace) -> int:
-    from reentry.aero.database import ANGLE_DIMS_DEG, FamilyBuilder, Grid, build_database, file_hash
+    from reentry.aero.database import ANGLE_DIMS_DEG, FamilyBuilder, build_database, file_hash
+    from reentry.cases import build
     from reentry.cases.build import pressure_models
     from reentry.geometry import get_family
 
@@ -203,7 +204,7 @@ def _cmd_aerodb(args: argparse.Namespace) -> int:
     params = {**case.vehicle.parameters, **parse_overrides(args.overrides)}
     mesh = case_mesh(case, str(args.vehicle), parse_overrides(args.overrides))
     model, friction = pressure_models(case.vehicle.aero)
-    grid = Grid.from_spec(grid_case.grid)
+    grid = build.grid(grid_case.grid)
     regimes = _regimes_for(case.vehicle.aero, grid.mach, None)
     if (
         friction is not None

@@ -56,11 +56,11 @@ def _cmd_atmosphere(args: argparse.Namespace) -> int:
     import numpy as np
 
     from reentry.atmosphere import US76_ATMOSPHERE, ExponentialAtmosphere
-    from reentry.cases.build import atmosphere as from_spec
+    from reentry.cases import build
 
     if args.case is not None:
         case = load(args.case)
-        atm = from_spec(case.atmosphere, args.case.parent)
+        atm = build.atmosphere(case.atmosphere, args.case.parent)
         model = case.atmosphere.model
     else:
         atm = US76_ATMOSPHERE if args.model == "us76" else ExponentialAtmosphere()
