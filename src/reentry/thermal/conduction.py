@@ -13,6 +13,7 @@ Each panel is marched by a compiled (numba) kernel, panels in parallel, Thomas a
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -133,15 +134,38 @@ def _lookup(temps, vals, count, j, x):
     return vals[j, i - 1] + w * (vals[j, i] - vals[j, i - 1])
 
 
+@njit(cache=True, inline="always")
+def _lookup_near(temps, vals, count, j, x, at, cell):
+    """:func:`_lookup` starting from the interval ``at[cell]`` found at the last step (temperatures move
+    little per step, so the search is a step or two, not a scan of the table); updates ``at[cell]``.
+    The same arithmetic as :func:`_lookup`, so the same value to the last bit."""
+    m = count[j]
+    if m == 1 or x <= temps[j, 0]:
+        return vals[j, 0]
+    if x >= temps[j, m - 1]:
+        return vals[j, m - 1]
+    # the interval i − 1 .. i with temps[i − 1] < x <= temps[i] (the first i with temps[i] >= x)
+    i = min(max(at[cell], 1), m - 1)
+    while temps[j, i] < x:
+        i += 1
+    while i > 1 and temps[j, i - 1] >= x:
+        i -= 1
+    at[cell] = i
+    w = (x - temps[j, i - 1]) / (temps[j, i] - temps[j, i - 1])
+    return vals[j, i - 1] + w * (vals[j, i] - vals[j, i - 1])
+
+
 @njit(cache=True)
-def _properties(j, temp, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, interface, inner_mode, h_in, k, rc, g):
+def _properties(j, temp, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, interface, inner_mode, h_in, k, rc, g,
+                at_k, at_c):  # fmt: skip
     """Cell conductivities k, volumetric heat capacities ρc, conductances g between cells (into ``k``,
-    ``rc``, ``g``) at the cells' temperatures; returns the inner face's conductance."""
+    ``rc``, ``g``) at the cells' temperatures; returns the inner face's conductance. ``at_k``, ``at_c``:
+    each cell's table interval of the last step (updated)."""
     n = temp.shape[0]
     for i in range(n):
         lay = layer_of[i]
-        k[i] = _lookup(kt, kv, kn, lay, temp[i])
-        rc[i] = dens[lay] * _lookup(ct, cv, cn, lay, temp[i])
+        k[i] = _lookup_near(kt, kv, kn, lay, temp[i], at_k, i)
+        rc[i] = dens[lay] * _lookup_near(ct, cv, cn, lay, temp[i], at_c, i)
     for i in range(n - 1):
         g[i] = 1.0 / (0.5 * dx[j, i] / k[i] + 0.5 * dx[j, i + 1] / k[i + 1] + interface[i])
     if inner_mode == 1:
@@ -177,29 +201,48 @@ def _eliminate(j, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta):
     return b[0] + c[0] * beta[1] if n > 1 else b[0]
 
 
-@njit(cache=True)
-def _reduce_to_surface(r, c, inv_m, alpha):
-    """The elimination's α (into ``alpha``) for this right-hand side; the surface cell's right-hand side."""
-    n = r.shape[0]
-    alpha[n - 1] = r[n - 1] * inv_m[n - 1]
-    for i in range(n - 2, 0, -1):
-        alpha[i] = (r[i] - c[i] * alpha[i + 1]) * inv_m[i]
-    return r[0] - c[0] * alpha[1] if n > 1 else r[0]
+@njit(cache=True, inline="always")
+def _rhs_cell(i, n, temp, cap, g, g_in, t_in, flux_old, theta):
+    """Cell i's right-hand side: stored heat and the explicit part of the fluxes between cells, the inner
+    face's (i = n − 1) and the surface's (i = 0). Backward Euler (θ = 1) has no explicit part: adding its
+    zero terms would change no bit, so they are skipped."""
+    r = cap[i] * temp[i]
+    explicit = theta != 1.0
+    if explicit and i > 0:
+        r += (1.0 - theta) * g[i - 1] * (temp[i - 1] - temp[i])
+    if explicit and i < n - 1:
+        r += (1.0 - theta) * g[i] * (temp[i + 1] - temp[i])
+    if i == n - 1:
+        r += theta * g_in * t_in - (1.0 - theta) * g_in * (temp[n - 1] - t_in)
+    if explicit and i == 0:
+        r += (1.0 - theta) * flux_old
+    return r
 
 
 @njit(cache=True)
-def _right_hand_side(temp, cap, g, g_in, t_in, flux_old, theta, r):
-    """Into ``r``: stored heat and the explicit part of the fluxes between cells, the inner face's and
-    the surface's."""
+def _reduce_to_surface(temp, cap, g, g_in, t_in, flux_old, theta, c, inv_m, alpha):
+    """The right-hand side and the elimination's α (into ``alpha``) in one pass from the inner face
+    outwards; returns the surface cell's right-hand side."""
     n = temp.shape[0]
-    for i in range(n):
-        r[i] = cap[i] * temp[i]
-        if i > 0:
-            r[i] += (1.0 - theta) * g[i - 1] * (temp[i - 1] - temp[i])
-        if i < n - 1:
-            r[i] += (1.0 - theta) * g[i] * (temp[i + 1] - temp[i])
-    r[n - 1] += theta * g_in * t_in - (1.0 - theta) * g_in * (temp[n - 1] - t_in)
-    r[0] += (1.0 - theta) * flux_old
+    if n == 1:
+        return _rhs_cell(0, n, temp, cap, g, g_in, t_in, flux_old, theta)
+    alpha[n - 1] = _rhs_cell(n - 1, n, temp, cap, g, g_in, t_in, flux_old, theta) * inv_m[n - 1]
+    for i in range(n - 2, 0, -1):
+        r = _rhs_cell(i, n, temp, cap, g, g_in, t_in, flux_old, theta)
+        alpha[i] = (r - c[i] * alpha[i + 1]) * inv_m[i]
+    return _rhs_cell(0, n, temp, cap, g, g_in, t_in, flux_old, theta) - c[0] * alpha[1]
+
+
+@njit(cache=True)
+def _back_substitute(new0, alpha, beta, temp):
+    """new[i] = α[i] + β[i] new[i − 1] from the surface cell inwards, written into ``temp``; returns the
+    hottest new cell temperature."""
+    temp[0] = new0
+    hottest = new0
+    for i in range(1, temp.shape[0]):
+        temp[i] = alpha[i] + beta[i] * temp[i - 1]
+        hottest = max(hottest, temp[i])
+    return hottest
 
 
 @njit(cache=True)
@@ -227,9 +270,68 @@ def _surface_node(r_surf, b_surf, g_s, theta, q, s_w, t_star, flux_bc, sig_eps, 
     return (r_surf + theta * g_s * lin / (g_s + rad)) / (b_surf + theta * g_s * rad / (g_s + rad)), t_star
 
 
+@njit(cache=True)
+def _march_panel(j, t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, interface,
+                 inner_mode, t_in, h_in, sig_eps, t_amb, iterations, t0, theta, constant, ts, tb, qs, final,
+                 e_in):  # fmt: skip
+    """March panel j through every step (into row j of ``ts``, ``tb``, ``qs``, ``final``, ``e_in``)."""
+    n_t = bc.shape[1]
+    n = dx.shape[1]
+    temp = np.full(n, t0[j])
+    # k, ρc, the tridiagonal a b c, elimination α β, capacity, 1/m
+    k, rc, a, b, c, alpha, beta, cap, inv_m = np.empty((9, n))
+    g = np.empty(max(n - 1, 1))
+    at_k = np.ones(n, np.int64)  # each cell's table interval at the last step
+    at_c = np.ones(n, np.int64)
+    t_s = temp[0] if flux_bc else bc[j, 0]
+    ts[j, 0] = t_s
+    tb[j, 0] = temp[n - 1]
+    # conducted surface flux at the start: the surface node has no capacity, so with a given flux it is
+    # the net of heating (less the hot-wall term s T) and re-radiation at the initial temperature
+    amb4 = sig_eps * t_amb**4
+    flux_old = bc[j, 0] - slope[j, 0] * temp[0] - sig_eps * (temp[0] ** 4 - t_amb**4)
+    if not flux_bc:
+        flux_old = 2.0 * _lookup(kt, kv, kn, layer_of[0], temp[0]) / dx[j, 0] * (t_s - temp[0])
+    qs[j, 0] = flux_old
+    last_dt, g_in, b_surf, hottest = -1.0, 0.0, 0.0, temp[0]
+    for step in range(1, n_t):
+        dt = t[step] - t[step - 1]
+        # with constant properties and an unchanged step the matrix, its elimination factors (β, 1/m)
+        # and the conductances are those of the last step: only the right-hand side changes
+        if not constant or abs(dt - last_dt) > 1e-12 * dt:  # linspace steps differ in the last bits
+            if not constant or last_dt < 0.0:
+                g_in = _properties(j, temp, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, interface, inner_mode,
+                                   h_in, k, rc, g, at_k, at_c)  # fmt: skip
+            b_surf = _eliminate(j, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta)
+            last_dt = dt
+        old_back = temp[n - 1]
+        g_s = 2.0 * k[0] / dx[j, 0]
+        q = bc[j, step]
+        # the surface can be no hotter than the larger of the radiative-equilibrium temperature and
+        # the hottest cell: a bound that keeps the first Newton steps from overshooting
+        t_eq = math.sqrt(math.sqrt((q + amb4) / sig_eps)) if sig_eps > 0.0 else np.inf
+        bound = max(t_eq, hottest)
+        r_surf = _reduce_to_surface(temp, cap, g, g_in, t_in, flux_old, theta, c, inv_m, alpha)
+        new0, t_s = _surface_node(
+            r_surf, b_surf, g_s, theta, q, slope[j, step], t_s if flux_bc else q, flux_bc, sig_eps, t_amb,
+            bound, iterations,
+        )  # fmt: skip
+        hottest = _back_substitute(new0, alpha, beta, temp)
+        flux = g_s * (t_s - new0)
+        inner_new = g_in * (temp[n - 1] - t_in)
+        inner_old = g_in * (old_back - t_in)
+        e_in[j] += (theta * (flux - inner_new) + (1.0 - theta) * (flux_old - inner_old)) * dt
+        flux_old = flux
+        ts[j, step] = t_s
+        tb[j, step] = temp[n - 1]
+        qs[j, step] = flux
+    final[j, :] = temp
+
+
 @njit(cache=True, parallel=True)
 def _march(t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, interface, inner_mode, t_in,
            h_in, sig_eps, t_amb, iterations, t0, theta, constant):  # fmt: skip
+    """Every panel marched by :func:`_march_panel`, panels in parallel; histories (n_t, P)."""
     p, n_t = bc.shape
     n = dx.shape[1]
     ts = np.empty((p, n_t))  # panel-major inside the kernel; transposed on return
@@ -238,72 +340,9 @@ def _march(t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, in
     final = np.empty((p, n))
     e_in = np.zeros(p)
     for j in prange(p):
-        temp = np.full(n, t0[j])
-        # k, ρc, the tridiagonal a b c, rhs, elimination α β, new T, capacity, 1/m
-        k, rc, a, b, c, r, alpha, beta, new, cap, inv_m = np.empty((11, n))
-        g = np.empty(max(n - 1, 1))
-        t_s = temp[0] if flux_bc else bc[j, 0]
-        ts[j, 0] = t_s
-        tb[j, 0] = temp[n - 1]
-        # conducted surface flux at the start: the surface node has no capacity, so with a given flux it is
-        # the net of heating (less the hot-wall term s T) and re-radiation at the initial temperature
-        flux_old = bc[j, 0] - slope[j, 0] * temp[0] - sig_eps * (temp[0] ** 4 - t_amb**4)
-        if not flux_bc:
-            flux_old = 2.0 * _lookup(kt, kv, kn, layer_of[0], temp[0]) / dx[j, 0] * (t_s - temp[0])
-        qs[j, 0] = flux_old
-        last_dt, g_in, b_surf = -1.0, 0.0, 0.0
-        for step in range(1, n_t):
-            dt = t[step] - t[step - 1]
-            # with constant properties and an unchanged step the matrix, its elimination factors (β, 1/m)
-            # and the conductances are those of the last step: only the right-hand side changes
-            if not constant or abs(dt - last_dt) > 1e-12 * dt:  # linspace steps differ in the last bits
-                if not constant or last_dt < 0.0:
-                    g_in = _properties(
-                        j,
-                        temp,
-                        dx,
-                        layer_of,
-                        dens,
-                        kt,
-                        kv,
-                        kn,
-                        ct,
-                        cv,
-                        cn,
-                        interface,
-                        inner_mode,
-                        h_in,
-                        k,
-                        rc,
-                        g,
-                    )
-                b_surf = _eliminate(j, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta)
-                last_dt = dt
-            old_back = temp[n - 1]
-            _right_hand_side(temp, cap, g, g_in, t_in, flux_old, theta, r)
-            g_s = 2.0 * k[0] / dx[j, 0]
-            q = bc[j, step]
-            # the surface can be no hotter than the larger of the radiative-equilibrium temperature and
-            # the hottest cell: a bound that keeps the first Newton steps from overshooting
-            t_eq = ((q + sig_eps * t_amb**4) / sig_eps) ** 0.25 if sig_eps > 0.0 else np.inf
-            bound = max(t_eq, temp.max())
-            r_surf = _reduce_to_surface(r, c, inv_m, alpha)
-            new[0], t_s = _surface_node(
-                r_surf, b_surf, g_s, theta, q, slope[j, step], t_s if flux_bc else q, flux_bc, sig_eps, t_amb,
-                bound, iterations,
-            )  # fmt: skip
-            for i in range(1, n):
-                new[i] = alpha[i] + beta[i] * new[i - 1]
-            flux = g_s * (t_s - new[0])
-            inner_new = g_in * (new[n - 1] - t_in)
-            inner_old = g_in * (old_back - t_in)
-            e_in[j] += (theta * (flux - inner_new) + (1.0 - theta) * (flux_old - inner_old)) * dt
-            flux_old = flux
-            temp[:] = new
-            ts[j, step] = t_s
-            tb[j, step] = temp[n - 1]
-            qs[j, step] = flux
-        final[j, :] = temp
+        _march_panel(j, t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, interface,
+                     inner_mode, t_in, h_in, sig_eps, t_amb, iterations, t0, theta, constant, ts, tb, qs,
+                     final, e_in)  # fmt: skip
     return ts.T.copy(), tb.T.copy(), qs.T.copy(), final, e_in
 
 
