@@ -38,8 +38,8 @@ Expansion = Literal["prandtl_meyer", "vacuum", "zero"]
 COMPRESSION = COMPRESSION_METHODS
 EXPANSION = EXPANSION_METHODS
 
-_GRID_STEP = np.radians(0.005)
-_N_GRID = round(0.5 * np.pi / _GRID_STEP) + 1
+GRID_STEP = np.radians(0.005)
+_N_GRID = round(0.5 * np.pi / GRID_STEP) + 1
 _DELTA = np.linspace(0.0, 0.5 * np.pi, _N_GRID)
 
 
@@ -118,7 +118,7 @@ def base_cp(mach: ArrayLike) -> FloatArray:
 
 
 @functools.lru_cache(maxsize=4096)
-def _table(
+def cp_table(
     compression: str, expansion: str, mach: float, gamma: float, cp_max_gamma: float | None
 ) -> FloatArray:
     """C_p on the δ grid from −π/2 to π/2 (expansion side mirrored), shape (2 N − 1,)."""
@@ -144,12 +144,12 @@ def panel_cp(
         lee = 0.0 if expansion == "zero" else (-2.0 / (gamma * m**2))[:, None]
         return np.where(d > 0.0, a[:, None] * np.sin(d) ** 2, np.where(d < 0.0, lee, 0.0))
     out = np.empty_like(d)
-    s = (np.clip(d, -0.5 * np.pi, 0.5 * np.pi) + 0.5 * np.pi) / _GRID_STEP
+    s = (np.clip(d, -0.5 * np.pi, 0.5 * np.pi) + 0.5 * np.pi) / GRID_STEP
     i = np.minimum(s.astype(np.intp), 2 * _N_GRID - 3)
     f = s - i
     for mach_value in np.unique(m):
         rows = np.nonzero(m == mach_value)[0]
-        tab = _table(compression, expansion, float(mach_value), float(gamma), cp_max_gamma)
+        tab = cp_table(compression, expansion, float(mach_value), float(gamma), cp_max_gamma)
         ii, ff = i[rows], f[rows]
         out[rows] = tab[ii] * (1.0 - ff) + tab[ii + 1] * ff
     return out
