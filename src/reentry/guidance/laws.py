@@ -37,7 +37,17 @@ from numpy.typing import ArrayLike, NDArray
 from reentry.aero.trim import cm_about
 from reentry.constants import G0
 from reentry.planet import downrange_crossrange, glide_gravity
+from reentry.planet.coordinates import enu_to_ecef_matrix, spherical_to_ecef
 from reentry.trajectory import Controls, FlightState, VehicleModel, as_law
+from reentry.trajectory.kernels import (
+    DRAG_TRACKING,
+    LATERAL_DEADBAND,
+    LATERAL_NONE,
+    LATERAL_ONE_SIDE,
+    CompiledLaw,
+    aero_pack,
+    schedule_law,
+)
 
 FloatArray = NDArray[np.float64]
 
@@ -64,6 +74,12 @@ class ConstantAttitude(_Stateless):
     def __call__(self, s: FlightState) -> Controls:
         return Controls(self.alpha, self.bank, self.throttle, dict(self.deflections))
 
+    def compiled_law(self) -> CompiledLaw:
+        """The law for the compiled path (unpowered, no deflections; TypeError otherwise)."""
+        if self.deflections or self.throttle:
+            raise TypeError("the compiled path takes constant attitude without throttle or deflections")
+        return schedule_law("speed", (0.0,), (self.alpha,), (self.bank,))
+
 
 @dataclass(frozen=True)
 class Schedule(_Stateless):
@@ -89,6 +105,12 @@ class Schedule(_Stateless):
         a = np.interp(x, self.points, self.alpha)
         b = 0.0 if self.bank is None else np.interp(x, self.points, self.bank)
         return Controls(a, b, 0.0, dict(self.deflections))
+
+    def compiled_law(self) -> CompiledLaw:
+        """The law for the compiled path (no deflections; TypeError otherwise)."""
+        if self.deflections:
+            raise TypeError("the compiled path takes schedules without deflections")
+        return schedule_law(self.variable, self.points, self.alpha, self.bank)
 
 
 def waypoints_000(alpha_hypersonic_deg: float = 40.0, bank_deg: float = 0.0) -> Schedule:
@@ -152,6 +174,17 @@ class LateralLogic:
         new = LateralState(new_side, reversals)
         return np.broadcast_to(new_side, np.shape(s.speed)).astype(float), new
 
+    def compiled(self) -> tuple[float, tuple[float, ...], FloatArray]:
+        """(lateral mode, (target, dead-band, speed_ref, radius), reference-plane normal) of the
+        compiled law (:func:`reentry.planet.downrange_crossrange`'s plane)."""
+        if self.max_crossrange:
+            return LATERAL_ONE_SIDE, (self.target, self.deadband, self.speed_ref, self.radius), np.zeros(3)
+        r0 = spherical_to_ecef(1.0, self.lon0, self.lat0)
+        m = enu_to_ecef_matrix(self.lon0, self.lat0)
+        t0 = m[:, 0] * np.sin(self.heading0) + m[:, 1] * np.cos(self.heading0)
+        normal = np.cross(r0, t0)
+        return LATERAL_DEADBAND, (self.target, self.deadband, self.speed_ref, self.radius), normal
+
 
 @dataclass(frozen=True)
 class DragTrackingState:
@@ -206,6 +239,29 @@ class DragTracking:
     def initial_law_state(self, n: int) -> DragTrackingState:
         lateral = self.lateral.initial_law_state(n) if self.lateral is not None else None
         return DragTrackingState(np.zeros(n, bool), lateral, as_law(self.alpha_ref).initial_law_state(n))
+
+    def compiled_law(self) -> CompiledLaw:
+        """The law for the compiled path: α_ref must itself compile (a schedule or constant attitude),
+        the law's vehicle have table or constant aerodynamics; TypeError otherwise."""
+        make = getattr(self.alpha_ref, "compiled_law", None)
+        if make is None:
+            raise TypeError("the compiled path takes drag tracking with a schedule or constant α_ref")
+        base = make()
+        if self.lateral is None:
+            mode, lat, normal, side, rev = LATERAL_NONE, (0.0, 1.0, 1.0, 1.0), np.zeros(3), 1.0, 0.0
+        else:
+            mode, lat, normal = self.lateral.compiled()
+            side, rev = float(self.lateral.side), float(self.lateral.reversals)
+        gains = (
+            self.k_d, self.k_hdot, self.k_alpha, self.scale_height, self.mu, self.rotation_rate,
+            self.entry_drag, float(self.vehicle.reference_area), float(mode), *lat,
+        )  # fmt: skip
+        ref = np.stack([self.reference_speed, self.reference_drag, self._log_slope]).astype(float)
+        return CompiledLaw(
+            DRAG_TRACKING, base.variable, base.points, base.alpha, base.bank, np.ascontiguousarray(ref),
+            np.array(gains, float), np.asarray(normal, float), aero_pack(self.vehicle.aero),
+            np.array([0.0, side, rev]),
+        )  # fmt: skip
 
     def command(self, s: FlightState, law_state: DragTrackingState) -> tuple[Controls, DragTrackingState]:
         base, ref_state = as_law(self.alpha_ref).command(s, law_state.reference)

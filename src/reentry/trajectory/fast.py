@@ -1,15 +1,27 @@
-"""Compiled fast path (numba) for the common entry case: table or constant aerodynamics, constant or
-scheduled α and bank, a tabulated atmosphere, point-mass or J2 gravity, rotating planet. The RK4 step
-(:func:`.integrate.rk4_step`) and the stop functions (:mod:`.events`) are the shared definitions,
-compiled from the same source; the right-hand side is a compiled copy of :mod:`.eom`'s, checked against
-it on random states by a test. The result is the same :class:`~reentry.trajectory.result.Trajectory`.
+"""Compiled flight path (numba) for table or constant aerodynamics and every guidance law that gives a
+:class:`~.kernels.CompiledLaw` (constant attitude, schedules, the 000 waypoints, 003 drag tracking with
+its lateral logic and capture latch), on the spherical rotating or planar equations, unpowered.
 
-Used for optimization loops and the performance target (one entry from orbital speed in a few ms).
+- :func:`compiled_simulate`: one trajectory, adaptive (:mod:`.adaptive`, the DOP853 of
+  :func:`.integrate.fly_adaptive`) or fixed-step RK4 (the shared :func:`.integrate.rk4_step_for`
+  compiled around the compiled stage, as :func:`.integrate.fly_rk4`), recorded as :func:`.simulate`
+  records, with the controls as flown; :func:`.simulate` uses it by default where the inputs allow.
+- :func:`compiled_batch`: Monte Carlo, one RK4 trajectory per thread (``prange``); each trajectory
+  depends only on its own samples, so a seed gives the same result whatever the thread count.
+
+The atmosphere is tabulated (:func:`atmosphere_table`: ln ρ and a, linear on a uniform 5 m grid) and
+checked against the atmosphere itself at every interval's midpoint (:func:`table_error`); a table worse
+than :data:`TABLE_TOLERANCE` sends :func:`.simulate` to the reference path. US76: above 86 km the
+standard itself interpolates ln ρ linearly on a 5 m grid, which this grid contains (error ~1e-15);
+below, ~1e-8 relative where the layers are smooth, up to ~2e-5 within 5 m of a layer boundary (where
+the temperature gradient jumps), which moves the final state of an entry by ~1e-9 (test).
 """
 
 from __future__ import annotations
 
+import functools
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from numba import njit, prange
@@ -17,162 +29,90 @@ from numba import njit, prange
 from reentry.atmosphere import US76_ATMOSPHERE
 from reentry.constants import G0, SUTTON_GRAVES_EARTH
 from reentry.planet import EARTH, Planet
-from reentry.trajectory.dynamics import SphericalRotating
+from reentry.trajectory import adaptive
+from reentry.trajectory.dynamics import Planar, SphericalRotating
 from reentry.trajectory.events import STOP_REASONS, StopConditions, crossed, crossing_weight, stop_values
 from reentry.trajectory.integrate import rk4_step_for
+from reentry.trajectory.kernels import (
+    CompiledLaw,
+    aero_pack,
+    air_data,
+    derivative,
+    law_command,
+    side_coefficient,
+    system_pack,
+)
+from reentry.trajectory.kernels import gravity as _gravity  # noqa: F401  (tests check the copy)
+from reentry.trajectory.kernels import spherical_eom as _eom  # noqa: F401
 from reentry.trajectory.result import Trajectory, build_trajectory
 from reentry.trajectory.state import Controls, EntryState
 from reentry.trajectory.system import FlightSystem
-from reentry.trajectory.vehicle import ConstantAero, TableAero, VehicleModel
+from reentry.trajectory.vehicle import VehicleModel
 
-
-@njit(cache=True)
-def _interp1(x, xs, ys):
-    n = xs.size
-    if x <= xs[0]:
-        return ys[0]
-    if x >= xs[n - 1]:
-        return ys[n - 1]
-    i = np.searchsorted(xs, x) - 1
-    w = (x - xs[i]) / (xs[i + 1] - xs[i])
-    return ys[i] * (1.0 - w) + ys[i + 1] * w
+#: largest relative error of the tabulated density or speed of sound at the grid's midpoints accepted
+#: for the compiled path of :func:`.simulate` (a thin layer at each kink of the atmosphere's profile
+#: reaches it; see the module docstring)
+TABLE_TOLERANCE = 1e-4
+#: the tabulated atmosphere's grid step [m]
+TABLE_STEP = 5.0
 
 
 @njit(cache=True, inline="always")
-def _bilinear2(x, y, xs, ys, tab_a, tab_b):
-    """two tables on one (x, y) grid, bilinear, clamped at the edges (one index search for both)"""
-    x = min(max(x, xs[0]), xs[-1])
-    y = min(max(y, ys[0]), ys[-1])
-    i = min(max(np.searchsorted(xs, x) - 1, 0), xs.size - 2)
-    j = min(max(np.searchsorted(ys, y) - 1, 0), ys.size - 2)
-    u = (x - xs[i]) / (xs[i + 1] - xs[i])
-    v = (y - ys[j]) / (ys[j + 1] - ys[j])
-    w00, w10, w01, w11 = (1 - u) * (1 - v), u * (1 - v), (1 - u) * v, u * v
-    a = tab_a[i, j] * w00 + tab_a[i + 1, j] * w10 + tab_a[i, j + 1] * w01 + tab_a[i + 1, j + 1] * w11
-    b = tab_b[i, j] * w00 + tab_b[i + 1, j] * w10 + tab_b[i, j + 1] * w01 + tab_b[i + 1, j + 1] * w11
-    return a, b
-
-
-@njit(cache=True, inline="always")
-def _air(h, h0, dh, log_rho, sound):
-    s = (h - h0) / dh
-    s = min(max(s, 0.0), log_rho.size - 1.000001)
-    i = int(s)
-    w = s - i
-    return math.exp(log_rho[i] * (1 - w) + log_rho[i + 1] * w), sound[i] * (1 - w) + sound[i + 1] * w
-
-
-@njit(cache=True, inline="always")
-def _gravity(r, lat, mu, rad, j2):
-    """compiled copy of :func:`.eom.gravity_components` (inward radial, northward)"""
-    g = mu / (r * r)
-    if j2 == 0.0:
-        return g, 0.0
-    k = j2 * (rad / r) ** 2
-    s = math.sin(lat)
-    return g * (1.0 - 1.5 * k * (3.0 * s * s - 1.0)), -3.0 * g * k * s * math.cos(lat)
-
-
-@njit(cache=True, inline="always")
-def _eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omega, out):
-    """compiled copy of :func:`.eom.spherical_derivatives` (checked against it by a test), into out"""
-    r, lat, v, gam, psi = y[0], y[2], y[3], y[4], y[5]
-    sg, cg = math.sin(gam), math.cos(gam)
-    sp, cp = math.sin(psi), math.cos(psi)
-    sl, cl = math.sin(lat), math.cos(lat)
-    sb, cb = math.sin(bank), math.cos(bank)
-    lift_t = lift + thrust * math.sin(alpha)
-    w2 = omega * omega
-    out[0] = v * sg
-    out[1] = v * cg * sp / (r * cl)
-    out[2] = v * cg * cp / r
-    dv = thrust * math.cos(alpha) - drag + (-g_r * sg + g_n * cg * cp)
-    out[3] = dv + w2 * r * cl * (sg * cl - cg * sl * cp)
-    vg = lift_t * cb - side * sb + (-g_r * cg - g_n * sg * cp) + v * v * cg / r + 2.0 * omega * v * cl * sp
-    vg = vg + w2 * r * cl * (cg * cl + sg * cp * sl)
-    out[4] = vg / v
-    vcp = lift_t * sb + side * cb - g_n * sp + v * v * cg * cg * sp * math.tan(lat) / r
-    vcp = vcp - 2.0 * omega * v * cg * (math.tan(gam) * cp * cl - sl) + w2 * r * sp * sl * cl
-    out[5] = vcp / (v * cg)
-    out[6] = -mdot
-
-
-@njit(cache=True, inline="always")
-def _aero_forces(y, alpha, p, atm, aero, fac):
-    """(lift, drag) specific forces [m/s^2], density [kg/m^3] and Mach at the state, α held"""
-    rad, s_ref = p[1], p[4]
-    h0, dh, log_rho, sound = atm
-    am, aa, cl_t, cd_t = aero
-    v, m = y[3], y[6]
-    rho, a = _air(y[0] - rad, h0, dh, log_rho, sound)
-    rho *= fac[0]
-    mach = v / a
-    qs_m = 0.5 * rho * v * v * s_ref / m
-    cl, cd = _bilinear2(mach, alpha, am, aa, cl_t, cd_t)
-    lift = fac[1] * cl * qs_m
-    drag = fac[2] * cd * qs_m
-    return lift, drag, rho, mach
-
-
-@njit(cache=True, inline="always")
-def _stage(t, y, args, out):
+def _held_stage(t, y, args, out):
     """dy/dt with (α, σ) held, into out: the RK4 stage of the compiled path"""
-    p, atm, aero, alpha, bank, fac = args
-    mu, rad, j2, omega = p[0], p[1], p[2], p[3]
-    lift, drag, _, _ = _aero_forces(y, alpha, p, atm, aero, fac)
-    g_r, g_n = _gravity(y[0], y[2], mu, rad, j2)
-    _eom(y, lift, drag, 0.0, 0.0, 0.0, alpha, bank, g_r, g_n, omega, out)
+    sysp, atm, aero, fac, alpha, bank = args
+    r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, sysp, atm, fac)
+    derivative(y, r, lat, v, m, rho, mach, alpha, bank, sysp, aero, fac, out)
 
 
-@njit(cache=True)
-def _command(y, mach, rad, law):
-    """α, σ of the constant or scheduled law at the state"""
-    var, pts, al, bk = law
-    x = y[3] if var == 0 else (mach if var == 1 else y[0] - rad)
-    return _interp1(x, pts, al), _interp1(x, pts, bk)
-
-
-_rk4_step = njit(cache=True)(rk4_step_for(_stage))
+_rk4_step = njit(cache=True)(rk4_step_for(_held_stage))
 _stop_values = njit(cache=True)(stop_values)
 _crossed = njit(cache=True)(crossed)
 _crossing_weight = njit(cache=True)(crossing_weight)
 
 
 @njit(cache=True)
-def _fly_one(y0, dt, t_max, p, atm, aero, law, limits, fac, heat_k, nose_radius, record):
+def _stops(y, sysp, atm, fac, limits):
+    _, _, _, v, _, _, _, h, _, mach = air_data(y, sysp, atm, fac)
+    return _stop_values(h, v, mach, limits[0], limits[1], limits[2], limits[3])
+
+
+@njit(cache=True)
+def _fly_one(y0, dt, t_max, out_step, sysp, atm, aero, law, limits, fac, heat_k, nose, record):
     """One trajectory by the shared RK4 step and stops (as :func:`.integrate.fly_rk4`): the law commanded
-    once per step and held. Returns peaks (g, q, Sutton–Graves heat flux; zero when ``record``), end
-    time, state and stop code, and, if ``record``, every step's start and the end point with the held
-    (α, σ)."""
-    alt_min, skip_alt, speed_min, mach_min = limits
-    n_rec = int(t_max / dt) + 2 if record else 1
-    ts, ys, ctl = np.empty(n_rec), np.empty((7, n_rec)), np.empty((2, n_rec))
-    y = y0.copy()
-    y_new = np.empty(7)
-    k = (np.empty(7), np.empty(7), np.empty(7), np.empty(7), np.empty(7))
-    mach = y[3] / _air(y[0] - p[1], atm[0], atm[1], atm[2], atm[3])[1]
-    g_old = _stop_values(y[0] - p[1], y[3], mach, alt_min, skip_alt, speed_min, mach_min)
+    once per step at its start, its law state carried, the controls held. Returns peaks over the steps'
+    starts (load factor [g], q [Pa], Sutton–Graves heat flux; zero when ``record``), end time, state, stop
+    code and, if ``record``, the steps' starts thinned to ``out_step`` (as :func:`.simulate`) and the end
+    point with the held (α, σ)."""
+    n = y0.size
+    n_rec = int(t_max / min(dt, out_step)) + 3 if record else 1
+    ts, ys, ctl = np.empty(n_rec), np.empty((n, n_rec)), np.empty((2, n_rec))
+    y, y_new = y0.copy(), np.empty(n)
+    k = (np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n))
+    state, new = law.state0.copy(), np.empty(3)
+    g_old = _stops(y, sysp, atm, fac, limits)
     peak_g, peak_q, peak_h = 0.0, 0.0, 0.0
-    t, n, code = 0.0, 0, 0
+    t, i_rec, code, last = 0.0, 0, 0, -1
     alpha, bank = 0.0, 0.0
     while t < t_max - 1e-12:
         h = min(dt, t_max - t)
-        alpha, bank = _command(y, mach, p[1], law)
-        args = (p, atm, aero, alpha, bank, fac)
-        lift, drag, rho, mach = _aero_forces(y, alpha, p, atm, aero, fac)
-        g_r, g_n = _gravity(y[0], y[2], p[0], p[1], p[2])
-        _eom(y, lift, drag, 0.0, 0.0, 0.0, alpha, bank, g_r, g_n, p[3], k[0])
+        r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y, sysp, atm, fac)
+        alpha, bank = law_command(law, state, r, lon, lat, v, gam, psi, m, alt, rho, mach, new)
+        state[:] = new
+        lift, drag, side = derivative(y, r, lat, v, m, rho, mach, alpha, bank, sysp, aero, fac, k[0])
         if record:
-            ts[n], ys[:, n], ctl[0, n], ctl[1, n] = t, y, alpha, bank
-            n += 1
+            slot = int(math.floor(t / out_step + 1e-9))
+            if slot > last and i_rec < n_rec - 1:
+                last = slot
+                ts[i_rec], ys[:, i_rec], ctl[0, i_rec], ctl[1, i_rec] = t, y, alpha, bank
+                i_rec += 1
         else:
-            peak_g = max(peak_g, math.sqrt(lift * lift + drag * drag) / G0)
-            peak_q = max(peak_q, 0.5 * rho * y[3] * y[3])
-            if nose_radius > 0:
-                peak_h = max(peak_h, heat_k * math.sqrt(rho / nose_radius) * y[3] ** 3)
-        _rk4_step(t, y, h, args, k, y_new)
-        mach = y_new[3] / _air(y_new[0] - p[1], atm[0], atm[1], atm[2], atm[3])[1]
-        g_new = _stop_values(y_new[0] - p[1], y_new[3], mach, alt_min, skip_alt, speed_min, mach_min)
+            peak_g = max(peak_g, math.sqrt(lift * lift + drag * drag + side * side) / G0)
+            peak_q = max(peak_q, 0.5 * rho * v * v)
+            if nose > 0:
+                peak_h = max(peak_h, heat_k * math.sqrt(rho / nose) * v**3)
+        _rk4_step(t, y, h, (sysp, atm, aero, fac, alpha, bank), k, y_new)
+        g_new = _stops(y_new, sysp, atm, fac, limits)
         for j in range(4):
             if _crossed(g_old[j], g_new[j]):
                 w = _crossing_weight(g_old[j], g_new[j])
@@ -184,110 +124,169 @@ def _fly_one(y0, dt, t_max, p, atm, aero, law, limits, fac, heat_k, nose_radius,
         g_old = g_new
         t += h
         y[:] = y_new
-    if record:
-        ts[n], ys[:, n], ctl[0, n], ctl[1, n] = t, y, alpha, bank
-        n += 1
-    return peak_g, peak_q, peak_h, t, y, code, ts[:n], ys[:, :n], ctl[:, :n]
+    if record and (i_rec == 0 or t > ts[i_rec - 1]):
+        ts[i_rec], ys[:, i_rec], ctl[0, i_rec], ctl[1, i_rec] = t, y, alpha, bank
+        i_rec += 1
+    return peak_g, peak_q, peak_h, t, y, code, ts[:i_rec], ys[:, :i_rec], ctl[:, :i_rec]
 
 
 @njit(cache=True, parallel=True)
-def _batch(y0s, dt, t_max, p, atm, aero, law, limits, facs, heat_k, nose_radius):
+def _batch(y0s, dt, t_max, sysp, atm, aero, law, limits, facs, heat_k, nose):
+    """Every trajectory of the batch on its own (prange): rows peak g, q, heat flux, end time, end
+    state (7), stop code."""
     n = y0s.shape[1]
     out = np.empty((11, n))
-    for k in prange(n):
-        fac = (facs[0, k], facs[1, k], facs[2, k])
+    for i in prange(n):
+        fac = (facs[0, i], facs[1, i], facs[2, i])
         g, q, hf, te, y, code, _, _, _ = _fly_one(
-            y0s[:, k].copy(), dt, t_max, p, atm, aero, law, limits, fac, heat_k, nose_radius, False
+            y0s[:, i].copy(), dt, t_max, dt, sysp, atm, aero, law, limits, fac, heat_k, nose, False
         )
-        out[0, k], out[1, k], out[2, k], out[3, k] = g, q, hf, te
-        out[4:, k] = y
-        out[10, k] = code
+        out[0, i], out[1, i], out[2, i], out[3, i] = g, q, hf, te
+        out[4:, i] = y
+        out[10, i] = code
     return out
 
 
-def _law_table(law):
-    """(variable code, points, α, σ) of a constant or scheduled law; TypeError for any other."""
-    if getattr(law, "deflections", None):
-        raise TypeError("the compiled path takes constant-attitude or schedule guidance without deflections")
-    if hasattr(law, "points"):
-        code = {"speed": 0, "mach": 1, "altitude": 2}[law.variable]
-        bank = law.bank if law.bank is not None else (0.0,) * len(law.points)
-        pts = np.asarray(law.points, float)
-        if pts.size == 1:
-            return (
-                code,
-                np.array([pts[0], pts[0] + 1.0]),
-                np.array(tuple(law.alpha) * 2, float),
-                np.array(tuple(bank) * 2, float),
-            )
-        return code, pts, np.asarray(law.alpha, float), np.asarray(bank, float)
-    if hasattr(law, "alpha") and hasattr(law, "bank") and not hasattr(law, "inner"):
-        return 0, np.array([0.0, 1.0]), np.array([law.alpha] * 2, float), np.array([law.bank] * 2, float)
-    raise TypeError("the compiled path takes constant-attitude or schedule guidance")
+def compiled_law(law) -> CompiledLaw:
+    """The law's :class:`CompiledLaw` (its ``compiled_law()``); TypeError when it has none."""
+    make = getattr(law, "compiled_law", None)
+    if make is None:
+        raise TypeError(f"the compiled path has no kernel for the guidance {type(law).__name__}")
+    return make()
 
 
-def _aero_table(aero):
-    if isinstance(aero, ConstantAero):
-        return (
-            np.array([0.0, 100.0]),
-            np.array([-np.pi, np.pi]),
-            np.full((2, 2), aero.CL),
-            np.full((2, 2), aero.CD),
-        )
-    if isinstance(aero, TableAero):
-        return (
-            np.asarray(aero.mach, float),
-            np.asarray(aero.alpha, float),
-            np.asarray(aero.CL, float).reshape(len(aero.mach), len(aero.alpha)),
-            np.asarray(aero.CD, float).reshape(len(aero.mach), len(aero.alpha)),
-        )
-    raise TypeError("the compiled path takes ConstantAero or TableAero aerodynamics")
+def _range_of(atmosphere, low: float, top: float) -> tuple[float, float]:
+    lo, hi = getattr(atmosphere, "altitude_range", (-np.inf, np.inf))
+    low = max(math.floor(low / TABLE_STEP) * TABLE_STEP, math.ceil(lo / TABLE_STEP) * TABLE_STEP)
+    return low, min(math.ceil(top / TABLE_STEP) * TABLE_STEP, hi)
 
 
-def compiled_inputs(vehicle, initial, law, planet, atmosphere, stop, gravity, rotation, tables=None):
-    """(y0, planet parameters, atmosphere table, aero table, law table, stop limits, Ω) for the compiled
-    integrator; TypeError when the model is not one it handles."""
+def atmosphere_table(atmosphere=US76_ATMOSPHERE, top: float = 300e3, step: float = TABLE_STEP, low=0.0):
+    """(h0, dh, ln ρ, a) on a uniform altitude grid from ``low`` to ``top`` [m] (within the atmosphere's
+    range) for the compiled path; cached per atmosphere when it is hashable."""
+    low, top = _range_of(atmosphere, low, top)
+    try:
+        return _table(atmosphere, low, top, step)
+    except TypeError:  # an unhashable atmosphere: no cache
+        return _table.__wrapped__(atmosphere, low, top, step)
+
+
+@functools.lru_cache(maxsize=16)
+def _table(atmosphere, low: float, top: float, step: float):
+    h = low + step * np.arange(int(round((top - low) / step)) + 1)
+    s = atmosphere(h, clamp=True)
+    return float(low), float(step), np.log(s.density), np.array(s.speed_of_sound, float)
+
+
+def _table_error(atmosphere, table) -> tuple[float, float]:
+    key = (id(table[2]), table[0], table[1])
+    if key not in _ERRORS or _ERRORS[key][0] is not table[2]:
+        _ERRORS[key] = (table[2], table_error(atmosphere, table))
+    return _ERRORS[key][1]
+
+
+_ERRORS: dict = {}
+
+
+def table_error(atmosphere, table) -> tuple[float, float]:
+    """Largest relative error of the table's density and speed of sound at the midpoints of its
+    intervals, against the atmosphere itself."""
+    h0, dh, log_rho, sound = table
+    mid = h0 + dh * (np.arange(log_rho.size - 1) + 0.5)
+    s = atmosphere(mid, clamp=True)
+    rho = np.exp(0.5 * (log_rho[:-1] + log_rho[1:]))
+    a = 0.5 * (sound[:-1] + sound[1:])
+    return float(np.max(np.abs(rho / s.density - 1.0))), float(np.max(np.abs(a / s.speed_of_sound - 1.0)))
+
+
+def compiled_inputs(vehicle, initial, law, planet, atmosphere, stop, dyn, tables=None):
+    """(y0, system pack, atmosphere table, aero table, compiled law, stop limits) of the compiled path;
+    TypeError when the model is not one it handles."""
     if vehicle.propulsion is not None:
         raise TypeError("the compiled path takes unpowered vehicles")
-    guidance = _law_table(law)
-    table = _aero_table(vehicle.aero)
-    dyn = SphericalRotating.of(planet, gravity, rotation)
-    atm = tables if tables is not None else atmosphere_table(atmosphere)
-    p = (dyn.mu, dyn.radius, dyn.j2, dyn.omega, float(vehicle.reference_area))
-    limits = stop.limits(initial.altitude)
-    return dyn.initial(initial, vehicle.mass), p, atm, table, guidance, limits, dyn.omega
+    if stop.user:
+        raise TypeError("the compiled path takes no user stop events")
+    claw = compiled_law(law)
+    aero = aero_pack(vehicle.aero)
+    planar = isinstance(dyn, Planar)
+    j2, omega = (0.0, 0.0) if planar else (dyn.j2, dyn.omega)
+    cs = side_coefficient(vehicle.aero)
+    sysp = system_pack(dyn.mu, dyn.radius, j2, omega, float(vehicle.reference_area), cs, planar)
+    limits = np.array(stop.limits(initial.altitude))
+    if tables is None:
+        top = max(limits[1], initial.altitude) + 10e3
+        tables = atmosphere_table(atmosphere, top, low=min(limits[0], 0.0) - 5e3)
+        err = max(_table_error(atmosphere, tables))
+        if not err <= TABLE_TOLERANCE:
+            raise TypeError(f"the atmosphere's table is off by {err:.1e} (> {TABLE_TOLERANCE:.0e})")
+    return dyn.initial(initial, vehicle.mass), sysp, tables, aero, claw, limits
 
 
 def compiled_batch(vehicle, initial, law, y0s, factors, planet, atmosphere, stop, step, dyn, heating):
     """Peaks, end times, end states and stop codes of a batch on the compiled path, or None when the
     model is not one it handles (Sutton–Graves heating or none)."""
-    if stop.user:
-        return None
     try:
-        _, p, atm, table, law_t, limits, _ = compiled_inputs(
-            vehicle,
-            initial,
-            law,
-            planet,
-            atmosphere,
-            stop,
-            "j2" if dyn.j2 else "point_mass",
-            dyn.omega != 0.0,
-        )
+        _, sysp, atm, aero, claw, limits = compiled_inputs(vehicle, initial, law, planet, atmosphere, stop, dyn)
     except TypeError:
         return None
     nose = float(heating.nose_radius) if heating is not None else -1.0
     k = float(getattr(heating, "k", SUTTON_GRAVES_EARTH))
-    out = _batch(y0s, step, stop.time_max, p, atm, table, law_t, limits, np.stack(factors), k, nose)
+    out = _batch(y0s, step, stop.time_max, sysp, atm, aero, claw, limits, np.stack(factors), k, nose)
     peak_h = out[2] if heating is not None else np.full(y0s.shape[1], np.nan)
     return out[0], out[1], peak_h, out[3], out[4:10], out[10].astype(np.int64)
 
 
-def atmosphere_table(atmosphere=US76_ATMOSPHERE, top: float = 300e3, step: float = 50.0):
-    """(h0, dh, log ρ, a) on a uniform altitude grid for the compiled path."""
-    h = np.arange(0.0, top + step, step)
-    s = atmosphere(h, clamp=True)
-    return 0.0, step, np.log(s.density), s.speed_of_sound
+def compiled_simulate(
+    vehicle: VehicleModel,
+    initial: EntryState,
+    law,
+    planet: Planet,
+    atmosphere,
+    stop: StopConditions,
+    options,
+    dyn,
+    heating=None,
+    tables=None,
+) -> Trajectory:
+    """:func:`.simulate` on the compiled path; ``options``: a :class:`.simulate.SimulationOptions`
+    (method DOP853 or RK4, rtol, atol, step, output_step). TypeError when the inputs are not ones it
+    handles. The derived quantities are evaluated with ``atmosphere`` itself."""
+    y0, sysp, atm, aero, claw, limits = compiled_inputs(
+        vehicle, initial, law, planet, atmosphere, stop, dyn, tables
+    )
+    fac = (1.0, 1.0, 1.0)
+    if options.method == "DOP853":
+        ts, ys, ctl, code, _ = adaptive.fly(
+            y0, stop.time_max, options.output_step, options.rtol, options.atol, sysp, atm, aero, fac,
+            claw, limits, _tableau(),
+        )  # fmt: skip
+        if code < 0:
+            raise RuntimeError("integration failed: the step size became too small")
+    else:
+        *_, code, ts, ys, ctl = _fly_one(
+            y0, options.step, stop.time_max, options.output_step, sysp, atm, aero, claw, limits, fac,
+            0.0, -1.0, True,
+        )  # fmt: skip
+    system = FlightSystem(dyn, vehicle, atmosphere)
+    controls = Controls(ctl[0].copy(), ctl[1].copy(), np.zeros(ts.size))
+    return build_trajectory(ts.copy(), ys.copy(), controls, STOP_REASONS[code], system, planet, initial, heating)
+
+
+@dataclass(frozen=True)
+class _RK4Options:
+    step: float
+    method: str = "RK4"
+    rtol: float = 0.0
+    atol: float = 0.0
+
+    @property
+    def output_step(self) -> float:
+        return self.step
+
+
+@functools.cache
+def _tableau():
+    return adaptive.tableau()
 
 
 def fast_simulate(
@@ -302,20 +301,8 @@ def fast_simulate(
     rotation: bool = True,
     tables=None,
 ) -> Trajectory:
-    """Compiled fixed-step entry. ``law``: constant attitude (attributes ``alpha``, ``bank``) or a schedule
-    (``variable``, ``points``, ``alpha``, ``bank``), as reentry.guidance's ConstantAttitude and Schedule
-    (recognized by their attributes: this layer does not import guidance); ``vehicle.aero``: ConstantAero
-    or TableAero. Records every step's start and the end point with the (α, σ) held over each step; the
-    derived quantities are then evaluated with ``atmosphere`` itself."""
-    stop = stop or StopConditions()
-    if stop.user:
-        raise TypeError("the compiled path takes no user stop events")
-    y0, p, atm, table, law_t, limits, _ = compiled_inputs(
-        vehicle, initial, law, planet, atmosphere, stop, gravity, rotation, tables
-    )
-    *_, code, ts, ys, ctl = _fly_one(
-        y0, step, stop.time_max, p, atm, table, law_t, limits, (1.0, 1.0, 1.0), 0.0, -1.0, True
-    )
-    system = FlightSystem(SphericalRotating.of(planet, gravity, rotation), vehicle, atmosphere)
-    controls = Controls(ctl[0].copy(), ctl[1].copy(), np.zeros(ts.size))
-    return build_trajectory(ts, ys, controls, STOP_REASONS[code], system, planet, initial)
+    """Compiled fixed-step RK4 entry recording every step's start and the end point with the (α, σ)
+    held over each step (:func:`compiled_simulate` with ``method="RK4"``, output every step)."""
+    opt = _RK4Options(step)
+    dyn = SphericalRotating.of(planet, gravity, rotation)
+    return compiled_simulate(vehicle, initial, law, planet, atmosphere, stop or StopConditions(), opt, dyn, tables=tables)

@@ -19,6 +19,7 @@ from reentry.atmosphere import US76_ATMOSPHERE
 from reentry.planet import EARTH, Planet
 from reentry.trajectory.dynamics import dynamics_for
 from reentry.trajectory.events import STOP_REASONS, StopConditions
+from reentry.trajectory.fast import compiled_simulate
 from reentry.trajectory.integrate import fly_adaptive, fly_rk4
 from reentry.trajectory.law import GuidanceLaw, as_law
 from reentry.trajectory.result import Trajectory, build_trajectory, stack_controls
@@ -71,8 +72,17 @@ def simulate(
     stop: StopConditions | None = None,
     options: SimulationOptions | None = None,
     heating: Callable[[FlightState], FloatArray] | None = None,
+    compiled: bool | None = None,
 ) -> Trajectory:
-    """Fly one trajectory and return a :class:`~reentry.trajectory.result.Trajectory`."""
+    """Fly one trajectory and return a :class:`~reentry.trajectory.result.Trajectory`.
+
+    ``compiled``: None (default) flies the compiled path (:func:`.fast.compiled_simulate`: the same
+    equations, integrator, stops and law, in numba) where the inputs allow it — table or constant
+    aerodynamics, an unpowered vehicle, a law with a compiled form (constant, schedule, 000 waypoints,
+    drag tracking), no user stop events, an atmosphere that its 5 m table reproduces to
+    :data:`.fast.TABLE_TOLERANCE` — and the reference path otherwise (TrimmedGuidance, database
+    aerodynamics, thrust, plain callables); True requires the compiled path (TypeError saying why not);
+    False flies the reference path (numpy and SciPy), kept for checking."""
     stop = stop or StopConditions()
     opt = options or SimulationOptions()
     if opt.method not in ("DOP853", "RK4"):
@@ -85,6 +95,12 @@ def simulate(
     y0 = dyn.initial(initial, vehicle.mass)
     limits = stop.limits(initial.altitude)
     names = STOP_REASONS + tuple(name for name, _ in stop.user)
+    if compiled is not False:
+        try:
+            return compiled_simulate(vehicle, initial, law, planet, atmosphere, stop, opt, dyn, heating)
+        except TypeError:
+            if compiled:
+                raise
     if opt.method == "DOP853":
         run = fly_adaptive(
             system, law, y0, stop.time_max, limits, stop.user, opt.output_step, opt.rtol, opt.atol

@@ -1,0 +1,295 @@
+"""Compiled adaptive integrator: the Dormand–Prince 8(5,3) method of :func:`.integrate.fly_adaptive`
+(Hairer, Nørsett & Wanner, *Solving ODEs I*, 2nd ed., §II.10), in numba, for one guided trajectory.
+
+It takes the Butcher tableau, error weights and dense-output coefficients of ``scipy.integrate.DOP853``
+and follows the same step-size control as SciPy's driver (initial step of Hairer's algorithm, error
+norm ‖err5‖²/√(‖err5‖² + 0.01 ‖err3‖²), safety 0.9, factors within [0.2, 10], exponent −1/8), so
+that the reference path and this one take the same steps up to round-off: the law state, which
+advances once per accepted step at its end, then latches at the same step. The controls at every stage
+are the law's command with the law state frozen over the step (as the reference). Stops are located on
+the 7th-order dense output by Brent's method to 4 ε, the accuracy of the reference's ``brentq``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+from scipy.integrate import DOP853
+
+from reentry.trajectory.events import crossed, stop_values
+from reentry.trajectory.kernels import air_data, derivative, law_command
+
+_EPS4 = 4.0 * np.finfo(float).eps
+_stop_values = njit(cache=True)(stop_values)
+_crossed = njit(cache=True)(crossed)
+
+
+def tableau() -> tuple:
+    """(A, B, C, E3, E5, D, A_EXTRA, C_EXTRA) of SciPy's DOP853 as float arrays."""
+    t = DOP853
+    return tuple(np.ascontiguousarray(np.asarray(x, float)) for x in (t.A, t.B, t.C, t.E3, t.E5, t.D, t.A_EXTRA, t.C_EXTRA))
+
+
+@njit(cache=True)
+def stage(y, ctx, out):
+    """dy/dt with the law's command at the state, law state frozen; returns (α, σ)"""
+    sysp, atm, aero, fac, law, frozen, scratch = ctx
+    r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, sysp, atm, fac)
+    alpha, bank = law_command(law, frozen, r, lon, lat, v, gam, psi, m, h, rho, mach, scratch)
+    derivative(y, r, lat, v, m, rho, mach, alpha, bank, sysp, aero, fac, out)
+    return alpha, bank
+
+
+@njit(cache=True)
+def _rms(x, scale):
+    s = 0.0
+    for i in range(x.size):
+        s += (x[i] / scale[i]) ** 2
+    return math.sqrt(s / x.size)
+
+
+@njit(cache=True)
+def initial_step(y0, f0, t_max, ctx, rtol, atol, work):
+    """Hairer's initial step (SciPy's ``select_initial_step``, order 7)"""
+    scale = atol + np.abs(y0) * rtol
+    d0, d1 = _rms(y0, scale), _rms(f0, scale)
+    h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
+    h0 = min(h0, t_max)
+    f1 = np.empty_like(y0)
+    for i in range(y0.size):
+        work[i] = y0[i] + h0 * f0[i]
+    stage(work, ctx, f1)
+    d2 = _rms(f1 - f0, scale) / h0
+    if d1 <= 1e-15 and d2 <= 1e-15:
+        h1 = max(1e-6, h0 * 1e-3)
+    else:
+        h1 = (0.01 / max(d1, d2)) ** (1.0 / 8.0)
+    return min(100.0 * h0, h1, t_max)
+
+
+@njit(cache=True)
+def _combine(K, coef, s, y, h, out):
+    """out = y + h Σ_j<s coef[j] K[j]"""
+    for i in range(y.size):
+        acc = 0.0
+        for j in range(s):
+            acc += K[j, i] * coef[j]
+        out[i] = y[i] + acc * h
+
+
+@njit(cache=True)
+def try_step(t, y, h, K, tab, ctx, rtol, atol, y_new, work):
+    """One DOP853 trial step from (t, y) with K[0] = f(y): y_new, K[12] = f(y_new); the error norm"""
+    a, b, c, e3, e5 = tab[0], tab[1], tab[2], tab[3], tab[4]
+    n_st = b.size
+    for s in range(1, n_st):
+        _combine(K, a[s], s, y, h, work)
+        stage(work, ctx, K[s])
+    _combine(K, b, n_st, y, h, y_new)
+    stage(y_new, ctx, K[n_st])
+    e5n, e3n = 0.0, 0.0
+    n = y.size
+    for i in range(n):
+        sc = atol + max(abs(y[i]), abs(y_new[i])) * rtol
+        x5, x3 = 0.0, 0.0
+        for j in range(n_st + 1):
+            x5 += K[j, i] * e5[j]
+            x3 += K[j, i] * e3[j]
+        e5n += (x5 / sc) ** 2
+        e3n += (x3 / sc) ** 2
+    if e5n == 0.0 and e3n == 0.0:
+        return 0.0
+    return abs(h) * e5n / math.sqrt((e5n + 0.01 * e3n) * n)
+
+
+@njit(cache=True)
+def dense_coefficients(t_old, h, y_old, y, f_old, f_new, K, tab, ctx, F, work):
+    """The 7 rows F of the dense output over the last step (three extra stages into K[13:16])"""
+    d, a_x, c_x = tab[5], tab[6], tab[7]
+    n_st = tab[1].size
+    for e in range(a_x.shape[0]):
+        s = n_st + 1 + e
+        _combine(K, a_x[e], s, y_old, h, work)
+        stage(work, ctx, K[s])
+    for i in range(y.size):
+        dy = y[i] - y_old[i]
+        F[0, i] = dy
+        F[1, i] = h * f_old[i] - dy
+        F[2, i] = 2.0 * dy - h * (f_new[i] + f_old[i])
+        for r in range(d.shape[0]):
+            acc = 0.0
+            for j in range(d.shape[1]):
+                acc += d[r, j] * K[j, i]
+            F[3 + r, i] = h * acc
+
+
+@njit(cache=True)
+def dense_at(t, t_old, h, y_old, F, out):
+    """the dense output at t (SciPy's Dop853DenseOutput)"""
+    x = (t - t_old) / h
+    n_f = F.shape[0]
+    for i in range(y_old.size):
+        acc = 0.0
+        for k in range(n_f):
+            acc += F[n_f - 1 - k, i]
+            acc *= x if k % 2 == 0 else 1.0 - x
+        out[i] = acc + y_old[i]
+
+
+@njit(cache=True)
+def _g(t, j, t_old, h, y_old, F, ctx, limits, work):
+    dense_at(t, t_old, h, y_old, F, work)
+    sysp, atm, fac = ctx[0], ctx[1], ctx[3]
+    _, _, _, v, _, _, _, alt, _, mach = air_data(work, sysp, atm, fac)
+    return _stop_values(alt, v, mach, limits[0], limits[1], limits[2], limits[3])[j]
+
+
+@njit(cache=True)
+def brent_root(j, a, b, fa, fb, t_old, h, y_old, F, ctx, limits, work):
+    """Zero of stop function j of the dense output in [a, b] (fa, fb of opposite signs or fb = 0),
+    Brent's method to |Δt| ≤ 4 ε (1 + |t|)"""
+    if fb == 0.0:
+        return b
+    c, fc = a, fa
+    d = e = b - a
+    for _ in range(200):
+        if (fb > 0) == (fc > 0):
+            c, fc = a, fa
+            d = e = b - a
+        if abs(fc) < abs(fb):
+            a, b, c = b, c, b
+            fa, fb, fc = fb, fc, fb
+        tol = 2.0 * np.finfo(np.float64).eps * abs(b) + 0.5 * _EPS4
+        m = 0.5 * (c - b)
+        if abs(m) <= tol or fb == 0.0:
+            return b
+        if abs(e) >= tol and abs(fa) > abs(fb):
+            s = fb / fa
+            if a == c:
+                p, q = 2.0 * m * s, 1.0 - s
+            else:
+                qq, r = fa / fc, fb / fc
+                p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0))
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0)
+            if p > 0:
+                q = -q
+            p = abs(p)
+            if 2.0 * p < min(3.0 * m * q - abs(tol * q), abs(e * q)):
+                e, d = d, p / q
+            else:
+                d = e = m
+        else:
+            d = e = m
+        a, fa = b, fb
+        b += d if abs(d) > tol else (tol if m > 0 else -tol)
+        fb = _g(b, j, t_old, h, y_old, F, ctx, limits, work)
+    return b
+
+
+@njit(cache=True)
+def _record(k, t, y, ctx, ts, ys, ctl):
+    """output k: time, state and the controls flown there (the command with the frozen law state)"""
+    sysp, atm, aero, fac, law, frozen, scratch = ctx
+    r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, sysp, atm, fac)
+    ts[k] = t
+    ys[:, k] = y
+    ctl[0, k], ctl[1, k] = law_command(law, frozen, r, lon, lat, v, gam, psi, m, h, rho, mach, scratch)
+
+
+@njit(cache=True)
+def _accepted_step(t, y, h_abs, t_max, K, tab, ctx, rtol, atol, y_new, work):
+    """SciPy's step-size loop: (t_new, next |h|, RHS calls), t_new < t when the step became too small"""
+    min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
+    rejected, calls = False, 0
+    while True:
+        if h_abs < min_step:
+            return t - 1.0, h_abs, calls
+        t_new = min(t + h_abs, t_max)
+        h = t_new - t
+        h_abs = abs(h)
+        err = try_step(t, y, h, K, tab, ctx, rtol, atol, y_new, work)
+        calls += 12
+        if err < 1.0:
+            factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** (-1.0 / 8.0))
+            if rejected:
+                factor = min(1.0, factor)
+            return t_new, h_abs * factor, calls
+        h_abs *= max(0.2, 0.9 * err ** (-1.0 / 8.0))
+        rejected = True
+
+
+@njit(cache=True)
+def _stop_in_step(g_old, g_new, t_old, h, y_old, F, ctx, limits, work):
+    """(t_stop, code) of the earliest stop crossed over the step, code 0 when none"""
+    t_stop, code = t_old + h, 0
+    for j in range(4):
+        if _crossed(g_old[j], g_new[j]):
+            tj = brent_root(j, t_old, t_old + h, g_old[j], g_new[j], t_old, h, y_old, F, ctx, limits, work)
+            if code == 0 or tj < t_stop:
+                t_stop, code = tj, j + 1
+    return t_stop, code
+
+
+@njit(cache=True)
+def fly(y0, t_max, output_step, rtol, atol, sysp, atm, aero, fac, law, limits, tab):
+    """One guided trajectory (as :func:`.integrate.fly_adaptive`): output times, states (k, m), controls
+    (α, σ) at each output, stop code (−1: step size underflow), RHS calls."""
+    n = y0.size
+    frozen, scratch = law.state0.copy(), np.empty(3)
+    ctx = (sysp, atm, aero, fac, law, frozen, scratch)
+    K, F = np.empty((16, n)), np.empty((7, n))
+    work, y, y_new, f_old = np.empty(n), y0.copy(), np.empty(n), np.empty(n)
+    n_max = int(t_max / output_step) + 3
+    ts, ys, ctl = np.empty(n_max), np.empty((n, n_max)), np.empty((2, n_max))
+    stage(y, ctx, K[0])
+    _record(0, 0.0, y, ctx, ts, ys, ctl)
+    h_abs = initial_step(y, K[0], t_max, ctx, rtol, atol, work)
+    calls, n_out, i_out, t, code = 2, 1, 1, 0.0, 0
+    _, _, _, v, _, _, _, alt, _, mach = air_data(y, sysp, atm, fac)
+    g_old = _stop_values(alt, v, mach, limits[0], limits[1], limits[2], limits[3])
+    while True:
+        f_old[:] = K[0]
+        t_new, h_abs, c = _accepted_step(t, y, h_abs, t_max, K, tab, ctx, rtol, atol, y_new, work)
+        calls += c
+        if t_new < t:
+            return ts[:n_out], ys[:, :n_out], ctl[:, :n_out], -1, calls
+        h = t_new - t
+        _, _, _, v, _, _, _, alt, _, mach = air_data(y_new, sysp, atm, fac)
+        g_new = _stop_values(alt, v, mach, limits[0], limits[1], limits[2], limits[3])
+        finished = t_new >= t_max
+        dense = False
+        t_stop = t_new
+        if any_crossed(g_old, g_new) or finished or i_out * output_step < t_new:
+            dense_coefficients(t, h, y, y_new, f_old, K[12], K, tab, ctx, F, work)
+            calls += 3
+            dense = True
+        if dense:
+            t_stop, code = _stop_in_step(g_old, g_new, t, h, y, F, ctx, limits, work)
+            while i_out * output_step < t_stop - 1e-12 * max(1.0, t_stop) and n_out < n_max - 1:
+                dense_at(i_out * output_step, t, h, y, F, work)
+                _record(n_out, i_out * output_step, work, ctx, ts, ys, ctl)
+                n_out, i_out = n_out + 1, i_out + 1
+            if code or finished:
+                dense_at(t_stop, t, h, y, F, work)
+                _record(n_out, t_stop, work, ctx, ts, ys, ctl)
+                n_out += 1
+        if code or finished:
+            return ts[:n_out], ys[:, :n_out], ctl[:, :n_out], code, calls
+        g_old = g_new
+        # the law state advances once per accepted step, at its end
+        r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y_new, sysp, atm, fac)
+        law_command(law, frozen, r, lon, lat, v, gam, psi, m, alt, rho, mach, scratch)
+        frozen[:] = scratch
+        t = t_new
+        y[:] = y_new
+        K[0] = K[12]
+
+
+@njit(cache=True)
+def any_crossed(g_old, g_new):
+    for j in range(4):
+        if _crossed(g_old[j], g_new[j]):
+            return True
+    return False
