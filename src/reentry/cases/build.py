@@ -34,9 +34,11 @@ from reentry.config.schema import (
 )
 from reentry.corridor.setup import CorridorLimits
 from reentry.errors import InputError
-from reentry.geometry.families import ReferenceOverride
+from reentry.geometry.families import ReferenceOverride, get_family
 from reentry.geometry.mesh import Reference
 from reentry.mdo import AeroOptions, EvaluationOptions, GuidanceDesign, Mission, VehicleDesign
+from reentry.mdo.optimize import OptimizerSettings
+from reentry.mdo.study import Constraint, DesignVariable, Objective, Study
 from reentry.planet import EARTH, Planet
 from reentry.thermal.design import TPSOptions, tps_stack
 from reentry.thermal.materials import Material, material
@@ -284,4 +286,84 @@ def evaluation_options(
         tps_options(case.thermal, source) if tps else None,
         corridor_limits(case.thermal, source),
         corridor,
+    )
+
+
+#: mission-table names of guidance parameters a study may vary, and their GuidanceDesign fields
+GUIDANCE_VARIABLES = {
+    "alpha_deg": "alpha",
+    "bank_deg": "bank",
+    "gain_drag": "gain_drag",
+    "gain_hdot": "gain_hdot",
+    "gain_alpha": "gain_alpha",
+    "target_crossrange_m": "target_crossrange",
+    "deadband_m": "deadband",
+    "reference_corridor_fraction": "reference_corridor_fraction",
+    "entry_drag_m_s2": "entry_drag",
+}
+#: mission-table names of entry-state fields a study may vary
+ENTRY_VARIABLES = {
+    "entry.altitude_m": "altitude",
+    "entry.speed_m_s": "speed",
+    "entry.flight_path_angle_deg": "flight_path_angle",
+    "entry.heading_deg": "heading",
+}
+
+
+def design_variable(spec, case: CaseFile, index: int, source: str) -> DesignVariable:
+    """A ``[[study.variables]]`` entry as a :class:`DesignVariable`: ``vehicle.<family parameter>`` (its
+    bounds within the family's), ``mission.<guidance key>``, ``mission.entry.<key>`` or
+    ``thermal.<key>``; ``_deg`` values are converted to radians on the way in."""
+    key = f"study.variables.{index}.name"
+    kind, _, rest = spec.name.partition(".")
+    scale = math.pi / 180.0 if spec.name.endswith("_deg") else 1.0
+    if kind == "vehicle":
+        fam = get_family(case.vehicle.family)
+        if rest not in fam.names():
+            raise CaseFileError(source, key, f"{case.vehicle.family} has no parameter {rest!r}")
+        lo, hi = fam.bounds().get(rest, (-math.inf, math.inf))
+        if spec.lower < lo or spec.upper > hi:
+            raise CaseFileError(
+                source, key, f"bounds [{spec.lower}, {spec.upper}] leave the family's [{lo}, {hi}]"
+            )
+        target, scale = f"vehicle.{rest}", 1.0  # family parameters keep their own units
+    elif kind == "mission" and rest in GUIDANCE_VARIABLES:
+        target = f"guidance.{GUIDANCE_VARIABLES[rest]}"
+    elif kind == "mission" and rest in ENTRY_VARIABLES:
+        target = f"entry.{ENTRY_VARIABLES[rest]}"
+    elif kind == "thermal" and rest in TPSOptions.__dataclass_fields__ and rest.endswith(("_m", "_K")):
+        target, scale = f"thermal.{rest}", 1.0
+    else:
+        known = [f"mission.{k}" for k in (*GUIDANCE_VARIABLES, *ENTRY_VARIABLES)]
+        what = "vehicle.<parameter>, thermal.<thickness or limit>, or one of " + ", ".join(known)
+        raise CaseFileError(source, key, f"{spec.name!r} is not a design variable; {what}")
+    return DesignVariable(spec.name, spec.lower, spec.upper, target, scale, False, spec.initial)
+
+
+def study(case: CaseFile, base_dir: str | Path, source: str, tps: bool | None = None) -> Study:
+    """The case's ``[study]`` over its vehicle, mission and analyses (TPS design when the case has a
+    ``[thermal]`` table, unless ``tps`` says otherwise)."""
+    s = case.study
+    if s is None:
+        raise CaseFileError(source, "study", "this job needs a [study] table")
+    if case.vehicle is None or case.mission is None:
+        raise CaseFileError(source, "study", "a study needs the [vehicle] and [mission] tables it varies")
+    variables = tuple(design_variable(v, case, i, source) for i, v in enumerate(s.variables))
+    with case_key(source, "study"):
+        objectives = tuple(Objective(o.name, o.sense) for o in s.objectives)
+        constraints = tuple(Constraint(c.name, c.lower, c.upper) for c in s.constraints)
+    with_tps = case.thermal is not None if tps is None else tps
+    return Study(
+        s.name, variables, objectives, constraints, vehicle_design(case, base_dir, source),
+        mission(case, base_dir, source), evaluation_options(case, source, tps=with_tps), source,
+    )  # fmt: skip
+
+
+def optimizer_settings(
+    case: CaseFile, seed: int | None = None, budget: int | None = None
+) -> OptimizerSettings:
+    """``[study.optimizer]`` (``seed`` and ``budget`` from the command line override it)."""
+    o = case.study.optimizer
+    return OptimizerSettings(
+        o.algorithm, o.population, o.generations, o.seed if seed is None else seed, budget
     )

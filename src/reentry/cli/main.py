@@ -17,7 +17,7 @@ import sys
 from collections.abc import Sequence
 
 from reentry import __version__
-from reentry.cli import aero, flight, geometry, thermal
+from reentry.cli import aero, flight, geometry, study, thermal
 from reentry.cli.common import EXIT_USER_ERROR
 from reentry.errors import ReentryError
 
@@ -26,7 +26,7 @@ def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="reentry", description="Conceptual design of re-entry vehicles.")
     p.add_argument("--version", action="version", version=f"reentry {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
-    for module in (geometry, aero, flight, thermal):
+    for module in (geometry, aero, flight, thermal, study):
         module.register(sub)
     return p
 

@@ -1,0 +1,190 @@
+"""The design-optimization engine: study definition from a case file, isolated evaluations, the SQLite
+record with kill and resume, determinism across Dask worker counts, the GA and the SLSQP refinement."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from function_studies import sphere_study
+
+from reentry.cases import build
+from reentry.config import CaseFileError, load_case
+from reentry.mdo.optimize import OptimizerSettings, optimize, refine
+from reentry.mdo.recorder import Recorder
+
+PROBE = Path(__file__).parent / "data" / "probe_study.toml"
+
+
+@pytest.fixture(scope="module")
+def probe():
+    case = load_case(PROBE)
+    return case, build.study(case, PROBE.parent, str(PROBE))
+
+
+def test_study_from_the_case_file(probe):
+    _, study = probe
+    rn, gamma = study.variables
+    assert (rn.target, rn.scale) == ("vehicle.nose_radius_m", 1.0)
+    assert gamma.target == "entry.flight_path_angle" and gamma.scale == pytest.approx(np.pi / 180.0)
+    design, mission, _ = study.point((0.45, -7.0))
+    assert design.parameters["nose_radius_m"] == 0.45
+    assert mission.entry.flight_path_angle == pytest.approx(np.radians(-7.0))
+    # the base design is untouched (frozen inputs)
+    assert study.design.parameters["nose_radius_m"] == 0.3
+
+
+@pytest.mark.parametrize(
+    ("variable", "match"),
+    [
+        ({"name": "vehicle.wingspan_m", "lower": 1.0, "upper": 2.0}, "has no parameter"),
+        ({"name": "vehicle.nose_radius_m", "lower": 0.1, "upper": 2e4}, "leave the family's"),
+        ({"name": "mission.colour", "lower": 0.0, "upper": 1.0}, "not a design variable"),
+    ],
+)
+def test_bad_study_variables_are_one_line_errors(probe, variable, match):
+    case, _ = probe
+    bad = case.model_copy(
+        update={
+            "study": case.study.model_copy(update={"variables": [type(case.study.variables[0])(**variable)]})
+        }
+    )
+    with pytest.raises(CaseFileError, match=match) as exc:
+        build.study(bad, PROBE.parent, str(PROBE))
+    assert "study.variables.0.name" in str(exc.value) and "\n" not in str(exc.value)
+
+
+def test_unknown_objective_is_refused(probe):
+    case, _ = probe
+    spec = case.study.objectives[0].model_copy(update={"name": "happiness"})
+    bad = case.model_copy(update={"study": case.study.model_copy(update={"objectives": [spec]})})
+    with pytest.raises(CaseFileError, match="unknown study quantity"):
+        build.study(bad, PROBE.parent, str(PROBE))
+
+
+def test_failures_are_infeasible_records_with_their_reason(probe):
+    _, study = probe
+    climbing = study.evaluate((0.3, 0.5))  # a climbing entry leaves the atmosphere: skip-out
+    assert not climbing.feasible and "skip-out" in climbing.reason
+    outside = study.evaluate((0.3, 50.0))  # an exception inside the chain never escapes the study
+    assert (
+        not outside.feasible
+        and outside.reason.startswith("ParameterError")
+        and "flight_path_angle" in outside.reason
+    )
+    good = study.evaluate((0.3, -12.0))
+    assert good.feasible and good.reason is None and np.all(np.isfinite(good.objectives))
+    assert good.objectives[0] > study.evaluate((0.6, -12.0)).objectives[0]  # blunter nose, less heating
+
+
+def _run(args, out, **kw):
+    return subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "reentry.cli.main",
+            "optimize",
+            str(PROBE),
+            "-o",
+            str(out),
+            "--quiet",
+            "--json",
+            *args,
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        **kw,
+    )
+
+
+def _records(path: Path) -> int:
+    try:
+        with sqlite3.connect(path) as db:
+            return db.execute("SELECT COUNT(*) FROM evaluations").fetchone()[0]
+    except sqlite3.Error:
+        return 0
+
+
+def test_kill_and_resume_gives_the_uninterrupted_front(tmp_path):
+    whole = _run([], tmp_path / "whole")
+    out, err = whole.communicate(timeout=300)
+    assert whole.returncode == 0, err
+    ref = json.loads(out)
+    killed = _run([], tmp_path / "killed")
+    deadline = time.time() + 240
+    record = tmp_path / "killed" / "run.sqlite"
+    while _records(record) < 10 and time.time() < deadline and killed.poll() is None:
+        time.sleep(0.05)
+    killed.send_signal(signal.SIGKILL)
+    killed.wait()
+    done = _records(record)
+    assert 0 < done < ref["evaluations"], "the kill must land mid-run"
+    resumed = _run(["--resume"], tmp_path / "killed")
+    out, err = resumed.communicate(timeout=300)
+    assert resumed.returncode == 0, err
+    again = json.loads(out)
+    assert again["computed"] == ref["evaluations"] - done  # nothing recorded is evaluated twice
+    assert again["evaluations"] == ref["evaluations"] and again["front"] == ref["front"]
+    # a resumed run of another study is refused, not mixed with stale records
+    other = _run(["--resume", "--seed", "99"], tmp_path / "killed")
+    _, err = other.communicate(timeout=120)
+    assert other.returncode == 2 and "records another run" in err and len(err.strip().splitlines()) == 1
+
+
+def test_existing_run_is_not_overwritten_without_resume(tmp_path):
+    Recorder(tmp_path / "run.sqlite", {"study": "a"}).close()
+    from reentry.errors import InputError
+
+    with pytest.raises(InputError, match="--resume"):
+        Recorder(tmp_path / "run.sqlite", {"study": "a"})
+
+
+def test_dask_workers_give_the_same_records_as_serial(probe, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    _, study = probe
+    settings = OptimizerSettings("nsga2", 6, 2, 5)
+    serial = optimize(study, settings, tmp_path / "serial.sqlite")
+    with (
+        distributed.LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+        ) as cluster,
+        distributed.Client(cluster) as client,
+    ):
+        parallel = optimize(study, settings, tmp_path / "dask.sqlite", client=client)
+    key = lambda rs: sorted((r.x, r.objectives, r.constraints, r.feasible, r.reason) for r in rs)  # noqa: E731
+    assert key(parallel.records) == key(serial.records) and key(parallel.front) == key(serial.front)
+
+
+def test_single_objective_ga_with_004_settings_and_slsqp_refinement(tmp_path):
+    study = sphere_study()
+    res = optimize(study, OptimizerSettings("ga", 40, 40, 2), tmp_path / "ga.sqlite")
+    best = res.front[0]
+    assert best.feasible and best.objectives[0] < 0.02 + 0.04  # optimum 0.04 at x0 = 0.5 (the bound)
+    refined, _ = refine(study, best.x)
+    assert refined.feasible and refined.objectives[0] == pytest.approx(0.04, abs=2e-3)
+    assert refined.x[0] == pytest.approx(0.5, abs=2e-2)
+
+
+def test_results_command_summarizes_a_run(tmp_path):
+    proc = _run(["--budget-evals", "8"], tmp_path)
+    out, err = proc.communicate(timeout=300)
+    assert proc.returncode == 0, err
+    summary = json.loads(out)
+    assert summary["evaluations"] == 8 and os.path.isfile(summary["files"]["front_csv"])
+    res = subprocess.run(
+        [sys.executable, "-m", "reentry.cli.main", "results", str(tmp_path / "run.sqlite"), "--json"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    again = json.loads(res.stdout)
+    assert again["evaluations"] == 8 and again["front"] == summary["front"]
