@@ -10,6 +10,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from reentry.errors import InputError
+from reentry.mass.properties import MassProperties
 
 
 def tps_mass(areas: ArrayLike, thickness: ArrayLike, density: ArrayLike) -> float:
@@ -37,9 +38,26 @@ class MassItem:
 
 @dataclass(frozen=True)
 class MassBreakdown:
-    """A design's components (a table) and their totals."""
+    """A design's components (a table) and their totals; ``properties``: centre of gravity and inertia
+    tensor of the placed components (``None`` where the model placed none)."""
 
     items: tuple[MassItem, ...] = ()
+    properties: MassProperties | None = None
+
+    @property
+    def cg(self):
+        """Centre of gravity [m], shape (3,) (requires placed components)."""
+        return self._require_properties().cg
+
+    @property
+    def inertia(self):
+        """Inertia tensor about the centre of gravity [kg m²], shape (3, 3)."""
+        return self._require_properties().inertia
+
+    def _require_properties(self) -> MassProperties:
+        if self.properties is None:
+            raise InputError("properties", "this mass breakdown carries no component placement")
+        return self.properties
 
     @property
     def total(self) -> float:
@@ -58,6 +76,7 @@ class MassBreakdown:
         raise KeyError(name)
 
     def with_items(self, *items: MassItem) -> MassBreakdown:
+        """The breakdown with ``items`` appended (unplaced: the mass properties are dropped)."""
         return MassBreakdown((*self.items, *items))
 
     def table(self) -> list[dict[str, object]]:
