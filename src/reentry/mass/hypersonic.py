@@ -46,7 +46,8 @@ class HypersonicInputs:
     propellant_mass : loaded LH2 [kg] (001: from the trajectory); engine_mass : all PCTJ engines [kg]
     max_thrust : total maximum air-breathing thrust [N] (001 design variable, for the thrust structure)
     ultimate_load_factor : N [-] (001's maximum normal load factor is a design variable it does not report;
-    5.0 is the HASASimp reprint's default; 001's two-engine wing rows imply 4.3–5.6); max_dynamic_pressure : 50 kPa (001 trajectory constraint)
+    5.0 is the HASASimp reprint's default; 001's two-engine wing rows imply 4.3–5.6)
+    max_dynamic_pressure : 50 kPa (001 trajectory constraint)
     subsystem_fraction : 0.10 of gross (001 §II.B); structure_factor : HASA technology factor [-]
     propellant_density, tank_unit_mass [kg/m³]; tps_unit_mass [kg/m²]; payload_mass [kg]
     """
