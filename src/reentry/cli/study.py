@@ -24,6 +24,10 @@ def register(sub) -> None:
     op.add_argument("--seed", type=int, help="random seed (default: the study's)")
     op.add_argument("--json", action="store_true", help="print the summary as JSON")
     op.add_argument("--quiet", action="store_true", help="no progress display")
+    op.add_argument("--no-report", action="store_true", help="skip the HTML report of the chosen designs")
+    op.add_argument(
+        "--compare", type=Path, metavar="FILE.csv", help="published designs to tabulate in the report (CSV)"
+    )
 
     re = sub.add_parser("results", help="summarize a recorded study run (SQLite)")
     re.add_argument("run", type=Path, help="run record, e.g. out/run.sqlite")
@@ -72,10 +76,38 @@ def _cmd_optimize(args: argparse.Namespace) -> int:
         if client is not None:
             client.close()
     files = write_front(study, res, args.out)
+    if not args.no_report:
+        files["report_html"] = str(_report(study, res, args))
     summary = _summary(study.name, res.records, res.front, [o.name for o in study.objectives])
     summary.update(run=str(record), computed=res.computed, generations=res.generations, files=files)
     _print(summary, args.json)
     return 0
+
+
+def _report(study, res, args) -> Path:
+    """Re-evaluate the front's picks (best of each objective, trade-off, medial) and write the report."""
+    import csv
+
+    from reentry.mdo import evaluate
+    from reentry.report.html import Pick, picks, write_report
+
+    chosen = []
+    for label, rec in picks(res.front, [o.sense for o in study.objectives]):
+        try:
+            ev = evaluate(*study.point(rec.x))
+        except Exception:
+            ev = None
+        chosen.append(Pick(label, rec, ev))
+    comparison = None
+    if args.compare is not None:
+        try:
+            rows = list(csv.reader(args.compare.read_text().splitlines()))
+        except OSError as exc:
+            raise UserError(f"--compare {args.compare}: cannot read ({exc})") from None
+        if len(rows) < 2:
+            raise UserError(f"--compare {args.compare}: expected a header and at least one row")
+        comparison = (rows[0], rows[1:])
+    return write_report(study, res, chosen, args.out, comparison)
 
 
 def _cmd_results(args: argparse.Namespace) -> int:
