@@ -48,7 +48,7 @@ class GliderParameters(FamilyParameters):
     length_m: float = parameter(9.252, ge=7.0, le=12.0, doc="total length l [m]")
     span_m: float = parameter(8.6, ge=5.0, le=11.0, doc="wing span w_s, tip to tip [m]")
     height_m: float = parameter(1.5, ge=1.0, le=2.5, doc="body height on the centre line [m]")
-    nose_radius_m: float = parameter(0.469, ge=0.2, le=0.5, doc="nose radius R_N [m], <= height/2")
+    nose_radius_m: float = parameter(0.469, ge=0.2, le=0.65, doc="nose radius R_N [m], <= height/2")
     nose_blend: float = parameter(1.6, ge=1.05, le=3.0, doc="nose blend: far-field width at the tip / R_N")
     fore_overhang_ratio: float = parameter(0.38, ge=0.2, le=0.5, doc="strake end (fore-overhang) / length")
     strake_sweep_deg: float = parameter(82.0, ge=72.0, le=86.0, doc="strake leading-edge sweep Λ1 [deg]")
