@@ -1,12 +1,13 @@
 """Aerodynamic databases: coefficients on a labelled grid (control settings × Mach × α × β [× altitude]),
 built in batches, stored as netCDF (xarray, scipy backend), loaded back and interpolated.
 
-Building regenerates the vehicle's mesh for every combination of control settings (fin or elevon angles
-are family parameters) and evaluates all flight conditions of that mesh in one vectorized call. When
-every method is separable in Mach (Newtonian and modified Newtonian on the windward side, zero or vacuum
-on the leeward side, the empirical base pressure), C_p = a(M) f(δ) and the panel sums are computed once
-per (α, β) and scaled per Mach number. Finished control combinations are saved as they complete (a
-checkpoint folder) so that a killed build resumes without redoing them.
+Building (see :mod:`reentry.aero.database_build`) evaluates all flight conditions of a mesh in one call
+of the fused kernel. Where the coefficients are exactly additive over the vehicle's parts, each group of
+moving parts (fins) is meshed and evaluated once per setting of its own controls and the contributions
+are summed; otherwise the vehicle's mesh is regenerated for every combination of control settings (fin
+or elevon angles are family parameters). How a database was built is stored in its ``build`` attribute.
+Finished pieces are saved as they complete (a checkpoint folder) so that a killed build resumes without
+redoing them.
 """
 
 from __future__ import annotations
@@ -16,7 +17,6 @@ import itertools
 import json
 import math
 from collections.abc import Callable, Mapping, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
@@ -25,14 +25,18 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reentry import __version__
-from reentry.aero import gas
-from reentry.aero.coefficients import BODY_KEYS, AeroCoefficients, FlightConditions, body_axes
-from reentry.aero.inclination import _method_groups, inclination_coefficients
+from reentry.aero.coefficients import AeroCoefficients, FlightConditions
+from reentry.aero.database_build import FamilyBuilder as FamilyBuilder  # re-exported
+from reentry.aero.database_build import (
+    NotAdditive,
+    _Job,
+    additive_refusal,
+    additive_results,
+    evaluate_combos,
+)
+from reentry.aero.database_build import evaluate_mesh as evaluate_mesh  # re-exported
 from reentry.aero.model import FrictionModel, PressureModel
-from reentry.aero.pressure import base_cp
-from reentry.aero.regimes import MultiRegimeModel
 from reentry.errors import InputError
-from reentry.geometry.families import build_family
 from reentry.geometry.mesh import Mesh, Reference
 
 FloatArray = NDArray[np.float64]
@@ -74,82 +78,6 @@ class Grid:
     @property
     def flight_shape(self) -> tuple[int, ...]:
         return (len(self.mach), len(self.alpha), len(self.beta), len(self.altitude or (np.nan,)))
-
-
-def _separable(model: PressureModel, mesh: Mesh, friction: FrictionModel | None) -> bool:
-    if friction is not None:
-        return False
-    groups, _ = _method_groups(mesh, model)
-    return all(c in ("newtonian", "modified_newtonian") and e in ("zero", "vacuum") for c, e, _ in groups)
-
-
-def _separable_coefficients(mesh: Mesh, grid: Grid, model: PressureModel, ref: Reference) -> FloatArray:
-    """Coefficients (n_mach, n_alpha, n_beta, 1, 6) with the panel sums done once per (α, β)."""
-    a, b = np.meshgrid(np.asarray(grid.alpha), np.asarray(grid.beta), indexing="ij")
-    ab = FlightConditions(np.ones(a.size), a.ravel(), b.ravel(), np.nan)
-    d = ab.flow_directions()
-    dn = d @ mesh.normals.T
-    na = mesh.area_vectors
-    basis = np.concatenate([na, np.cross(mesh.centroids - np.asarray(ref.moment_point), na)], axis=1)
-    groups, base = _method_groups(mesh, model)
-    m = np.asarray(grid.mach)
-    total = np.zeros((m.size, a.size, 6))
-    for comp, expn, idx in groups:
-        w = np.clip(-dn[:, idx], 0.0, None) ** 2  # sin² of the impact angle on windward panels
-        part = -(w @ basis[idx])  # per unit C_p factor
-        factor = (
-            2.0 * np.ones_like(m) if comp == "newtonian" else gas.cp_max(m, model.cp_max_gamma or model.gamma)
-        )
-        total += factor[:, None, None] * part[None]
-        if expn == "vacuum":
-            lee = (dn[:, idx] > 0.0).astype(float)
-            total += (-2.0 / (model.gamma * m**2))[:, None, None] * (-(lee @ basis[idx]))[None]
-    if base.size:
-        total += base_cp(m)[:, None, None] * (-basis[base].sum(axis=0))[None, None, :]
-    return total.reshape(m.size, len(grid.alpha), len(grid.beta), 1, 6)
-
-
-def _to_body(raw: FloatArray, ref: Reference) -> dict[str, FloatArray]:
-    body = body_axes(raw, ref)
-    return {k: body[..., i] for i, k in enumerate(BODY_KEYS)}
-
-
-def evaluate_mesh(
-    mesh: Mesh,
-    grid: Grid,
-    model: PressureModel,
-    friction: FrictionModel | None,
-    reference: Reference | None = None,
-    regimes=None,
-) -> dict[str, FloatArray]:
-    """Body coefficients of one mesh over the flight part of ``grid``, each shaped ``grid.flight_shape``.
-
-    With ``regimes`` (:class:`~reentry.aero.regimes.RegimeOptions`) every Mach number is computed in its
-    regime (panel method, transonic blend, inclination methods); otherwise by inclination methods."""
-    ref = reference or mesh.reference
-    if regimes is not None:
-        c = MultiRegimeModel(mesh, model, friction, regimes, ref).coefficients(grid.conditions())
-        shape = grid.flight_shape
-        return {k: getattr(c, k).reshape(shape) for k in ("CA", "CY", "CN", "Cl", "Cm", "Cn")}
-    if _separable(model, mesh, friction) and grid.altitude is None:
-        return _to_body(_separable_coefficients(mesh, grid, model, ref), ref)
-    c = inclination_coefficients(mesh, grid.conditions(), model, friction, ref)
-    shape = grid.flight_shape
-    return {k: getattr(c, k).reshape(shape) for k in ("CA", "CY", "CN", "Cl", "Cm", "Cn")}
-
-
-@dataclass(frozen=True)
-class _Job:
-    builder: Callable[[dict[str, float]], Mesh]
-    grid: Grid
-    model: PressureModel
-    friction: FrictionModel | None
-    reference: Reference | None
-    regimes: object = None
-
-
-def _run_combo(job: _Job, combo: dict[str, float]) -> dict[str, FloatArray]:
-    return evaluate_mesh(job.builder(combo), job.grid, job.model, job.friction, job.reference, job.regimes)
 
 
 # Flight axes of the dataset, in order after the control axes; α and β in radians.
@@ -366,48 +294,6 @@ def _checked_query(dim: str, q: FloatArray, coord: FloatArray, extrapolation: Ex
     return q
 
 
-def _evaluate_combos(
-    job: _Job, combos: list[dict[str, float]], workers: int, ckpt: Path | None, progress: bool
-) -> list[dict[str, FloatArray]]:
-    """Coefficients of every control combination, in order; finished ones are read from and written to
-    the checkpoint folder ``ckpt``."""
-    from rich.progress import Progress
-
-    if ckpt is not None:
-        ckpt.mkdir(parents=True, exist_ok=True)
-    results: dict[int, dict[str, FloatArray]] = {}
-    todo = []
-    for k in range(len(combos)):
-        f = ckpt / f"combo_{k:06d}.npz" if ckpt else None
-        if f is not None and f.is_file():
-            with np.load(f) as z:
-                results[k] = {n: z[n] for n in z.files}
-        else:
-            todo.append(k)
-
-    def done(k: int, res: dict[str, FloatArray]) -> None:
-        results[k] = res
-        if ckpt is not None:
-            tmp = ckpt / f"combo_{k:06d}.tmp.npz"
-            np.savez(tmp, **res)
-            tmp.replace(ckpt / f"combo_{k:06d}.npz")
-
-    with Progress(disable=not progress, transient=True) as bar:
-        task = bar.add_task("aerodynamic database", total=len(combos), completed=len(combos) - len(todo))
-        if workers > 1 and len(todo) > 1:
-            with ProcessPoolExecutor(max_workers=workers) as pool:
-                for k, res in zip(
-                    todo, pool.map(_run_combo, [job] * len(todo), [combos[k] for k in todo]), strict=True
-                ):
-                    done(k, res)
-                    bar.advance(task)
-        else:
-            for k in todo:
-                done(k, _run_combo(job, combos[k]))
-                bar.advance(task)
-    return [results[k] for k in range(len(combos))]
-
-
 def _wind_axes(data: dict[str, FloatArray], alpha: FloatArray, beta: FloatArray) -> None:
     """Add CL, CD, CS to ``data`` (arrays ``(..., n_alpha, n_beta, n_altitude)``; α, β [rad])."""
     a = alpha.reshape(-1, 1, 1)
@@ -443,9 +329,18 @@ def build_database(
     model = model or PressureModel()
     combos = grid.combos()
     ref = reference or builder(combos[0]).reference
-    job = _Job(builder, grid, model, friction, ref, regimes)
     ckpt = Path(checkpoint) if checkpoint is not None else None
-    results = _evaluate_combos(job, combos, workers, ckpt, progress)
+    refused = additive_refusal(builder, grid, friction, regimes)
+    if refused is None:
+        try:
+            results = additive_results(builder, grid, model, ref, workers, ckpt, progress)
+            how = "additive: fixed parts once, each moved group once per setting of its own controls"
+        except NotAdditive as exc:
+            refused = str(exc)
+    if refused is not None:
+        job = _Job(builder, grid, model, friction, ref, regimes)
+        results = evaluate_combos(job, combos, workers, ckpt, progress)
+        how = f"every control combination meshed and evaluated ({refused})"
 
     names = list(grid.controls)
     cshape = tuple(len(v) for v in grid.controls.values())
@@ -474,6 +369,7 @@ def build_database(
         "friction": json.dumps(None if friction is None else friction.__dict__),
         "regimes": json.dumps(None if regimes is None else _describe_regimes(regimes)),
         "units": json.dumps(UNITS),
+        "build": how,
     }
     attrs.update({k: str(v) for k, v in (metadata or {}).items()})
     dims = [*names, *FLIGHT_DIMS]
@@ -529,16 +425,3 @@ def coefficients_from_database(
         ref.span_or_length,
         ref.moment_point,
     )
-
-
-@dataclass(frozen=True)
-class FamilyBuilder:
-    """Picklable mesh builder: family ``name`` with ``parameters``, controls overriding them."""
-
-    name: str
-    parameters: Mapping[str, float] = field(default_factory=dict)
-    reference: Reference | None = None
-
-    def __call__(self, controls: Mapping[str, float]) -> Mesh:
-        mesh = build_family(self.name, {**self.parameters, **controls})
-        return mesh if self.reference is None else mesh.with_reference(self.reference)

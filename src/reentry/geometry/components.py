@@ -9,7 +9,8 @@ panel, so that manifold3d 4 does not merge whole coplanar regions of a tag; see 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -303,6 +304,90 @@ def union(
         if sym is not None:
             return sym
     return mesh
+
+
+@dataclass(frozen=True)
+class Assembly:
+    """The closed parts of a multi-part vehicle in union order, each with the group of controls that moves
+    it (``None``: a fixed part such as the body), and the arguments of their :func:`union`.
+
+    :meth:`mesh` with every group is the vehicle; with fewer groups it is the vehicle without the other
+    groups' parts, from which an aerodynamic database builds each group's contribution once per
+    control setting of that group only (see :mod:`reentry.aero.database`).
+    """
+
+    parts: tuple[tuple[str | None, Mesh], ...]
+    reference: Reference | None = None
+    symmetric: bool = False
+
+    @property
+    def groups(self) -> tuple[str, ...]:
+        return tuple(dict.fromkeys(g for g, _ in self.parts if g is not None))
+
+    def mesh(self, groups: Collection[str] | None = None) -> Mesh:
+        """Union of the fixed parts and the parts of ``groups`` (every group when None), in part order."""
+        keep = [m for g, m in self.parts if g is None or groups is None or g in groups]
+        return union(keep, self.reference, symmetric=self.symmetric)
+
+
+def _panel_keys(mesh: Mesh) -> list[bytes]:
+    """One key per panel: its tag and its corners' coordinates from the lexicographically smallest
+    corner on, in the panel's own winding (equal keys: the same panel, bit for bit)."""
+    corners = mesh.vertices[mesh.panels]  # (n, k, 3); quadrilaterals and triangles alike
+    k = corners.shape[1]
+    order = np.lexsort((corners[..., 2], corners[..., 1], corners[..., 0]), axis=-1)
+    start = order[:, 0]
+    rolled = np.take_along_axis(corners, ((start[:, None] + np.arange(k)) % k)[:, :, None], axis=1)
+    tags = np.asarray(mesh.tags)
+    return [t.encode() + r.tobytes() for t, r in zip(tags, rolled.reshape(rolled.shape[0], -1), strict=True)]
+
+
+def panel_difference(a: Mesh, b: Mesh) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
+    """Masks of the panels of ``a`` that are not in ``b`` and of those of ``b`` not in ``a`` (same tag,
+    same corners to the bit, same winding): what a part adds to and removes from a mesh it is joined to."""
+    ka, kb = _panel_keys(a), _panel_keys(b)
+    sa, sb = set(ka), set(kb)
+    return np.array([k not in sb for k in ka], bool), np.array([k not in sa for k in kb], bool)
+
+
+def changed_region(added: Mesh | None, removed: Mesh | None, tolerance: float = 1e-9) -> FloatArray:
+    """Bounding box (2, 3) [m] of the surface that really differs between ``removed`` and ``added`` (the
+    panels one mesh has and another has not, see :func:`panel_difference`): the pieces of one plane and
+    tag that cover the same area with the same centroid in both are only triangulated differently and
+    are left out. NaN where nothing differs."""
+    parts = [(m, s) for m, s in ((added, 1.0), (removed, -1.0)) if m is not None]
+    if not parts:
+        return np.full((2, 3), np.nan)
+    size = max(float(np.max(np.ptp(m.vertices, axis=0))) for m, _ in parts)
+    keys, sums, scale, corners = [], [], [], []
+    for m, sign in parts:
+        n = m.normals
+        offset = np.einsum("ij,ij->i", n, m.centroids) / size
+        q = np.round(np.concatenate([n, offset[:, None]], axis=1) / tolerance**0.5).astype(np.int64)
+        keys.append(np.concatenate([m.tag_ids[:, None] * 0 + _tag_codes(m)[:, None], q], axis=1))
+        a = m.areas
+        sums.append(sign * np.concatenate([a[:, None], a[:, None] * m.centroids / size], axis=1))
+        scale.append(a)
+        corners.append(m.vertices[m.panels].reshape(m.n_panels, -1, 3))
+    key = np.concatenate(keys)
+    _, group = np.unique(key, axis=0, return_inverse=True)
+    group = group.reshape(-1)
+    net = np.zeros((group.max() + 1, 4))
+    np.add.at(net, group, np.concatenate(sums))
+    total = np.bincount(group, np.concatenate(scale))
+    differs = np.any(np.abs(net) > tolerance * np.maximum(total, 1e-300)[:, None], axis=1)[group]
+    if not differs.any():
+        return np.full((2, 3), np.nan)
+    pts = np.concatenate(corners)[differs].reshape(-1, 3)
+    return np.stack([pts.min(axis=0), pts.max(axis=0)])
+
+
+def _tag_codes(mesh: Mesh) -> NDArray[np.int64]:
+    """A number per panel for its tag name, the same in every mesh (a stable hash of the name)."""
+    import zlib
+
+    codes = np.array([zlib.crc32(t.encode()) for t in mesh.tag_names], dtype=np.int64)
+    return codes[mesh.tag_ids]
 
 
 def box(

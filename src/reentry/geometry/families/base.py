@@ -14,11 +14,12 @@ import dataclasses
 import functools
 import math
 import typing
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from reentry.errors import MeshError, ParameterError
+from reentry.geometry.components import Assembly
 from reentry.geometry.mesh import Mesh
 
 _TYPES = {"float": float, "int": int, "bool": bool}
@@ -151,13 +152,19 @@ def naca_leading_edge_radius(thickness_ratio: float, chord: float) -> float:
 
 @dataclass(frozen=True)
 class Family:
-    """A vehicle family: its parameter type, its mesh builder and its radii (nose, leading edge)."""
+    """A vehicle family: its parameter type, its mesh builder and its radii (nose, leading edge).
+
+    A multi-part family may also give its ``assembly`` (parameters -> :class:`Assembly`, whose full
+    union is the builder's mesh) and ``controls``: which parameters move which group of parts and
+    nothing else (a database then rebuilds a group only when its own controls change)."""
 
     name: str
     parameters: type[FamilyParameters]
     builder: Callable[[Any], Mesh]
     description: str
     radii: Radii
+    assembly: Callable[[Any], Assembly] | None = None
+    controls: Mapping[str, str] = dataclasses.field(default_factory=dict)
 
     def bounds(self) -> dict[str, tuple[float, float]]:
         """(lower, upper) of every float parameter bounded on both sides (for sampling and docs)."""
@@ -193,6 +200,17 @@ class Family:
             return mesh.checked(require_closed=True, degenerate="drop", orient="refuse")
         except ParameterError:
             raise
+        except MeshError as exc:
+            raise MeshError(f"{self.name}: {exc.message}", exc.name) from None
+
+    def partial(self, values: Mapping[str, Any] | FamilyParameters | None, groups: Collection[str]) -> Mesh:
+        """The checked mesh of the fixed parts and the parts of ``groups`` only (:attr:`assembly`)."""
+        if self.assembly is None:
+            raise MeshError(f"{self.name}: the family has no parts to build separately")
+        params = values if isinstance(values, FamilyParameters) else self.parse(values)
+        try:
+            mesh = self.assembly(params).mesh(groups)
+            return mesh.checked(require_closed=True, degenerate="drop", orient="refuse")
         except MeshError as exc:
             raise MeshError(f"{self.name}: {exc.message}", exc.name) from None
 

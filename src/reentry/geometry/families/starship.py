@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from reentry.errors import ParameterError
-from reentry.geometry.components import fin, union
+from reentry.geometry.components import Assembly, fin
 from reentry.geometry.families.base import Family, FamilyParameters, naca_leading_edge_radius, parameter
 from reentry.geometry.mesh import Mesh, Reference
 from reentry.geometry.primitives import ProfileSegment, _line, ogive_radius, revolve
@@ -115,7 +115,16 @@ def _deflected(s0: np.ndarray, c: np.ndarray, angle_deg: float) -> np.ndarray:
     return math.cos(a) * s0 - math.sin(a) * up
 
 
+#: Which fins each control moves (the groups of :func:`starship_assembly`).
+STARSHIP_CONTROLS = {"front_fin_deg": "front_fins", "rear_fin_deg": "rear_fins"}
+
+
 def build_starship(p: StarshipParameters) -> Mesh:
+    return starship_assembly(p).mesh()
+
+
+def starship_assembly(p: StarshipParameters) -> Assembly:
+    """Body and dorsal fin (fixed), front fins and rear fins (moved by their controls), in union order."""
     r = p.diameter_m / 2.0
     nc, ns = p.fin_resolution, max(3, p.fin_resolution // 2)
     # front fins: root LE on the side of the ogive (azimuth 0), root chord at 22° about Z
@@ -162,32 +171,35 @@ def build_starship(p: StarshipParameters) -> Mesh:
         tag="fin_rear_right",
     )
     parts = [
-        _body(p),
-        front,
-        front.mirrored(1).retagged({"fin_front_right": "fin_front_left"}),
-        rear,
-        rear.mirrored(1).retagged({"fin_rear_right": "fin_rear_left"}),
+        (None, _body(p)),
+        ("front_fins", front),
+        ("front_fins", front.mirrored(1).retagged({"fin_front_right": "fin_front_left"})),
+        ("rear_fins", rear),
+        ("rear_fins", rear.mirrored(1).retagged({"fin_rear_right": "fin_rear_left"})),
     ]
     if p.dorsal_fin:
         parts.append(
-            fin(
-                [p.rear_fin_x_m, 0.0, r],
-                c_r,
-                [0.0, 0.0, 1.0],
-                p.rear_root_chord_m,
-                p.rear_tip_chord_m,
-                p.rear_span_m,
-                math.radians(p.rear_sweep_deg),
-                p.fin_thickness_ratio,
-                root_extension=0.3 * r,
-                root_extension_direction=[0.0, 0.0, -1.0],
-                n_chord=nc,
-                n_span=ns,
-                tag="fin_dorsal",
+            (
+                None,
+                fin(
+                    [p.rear_fin_x_m, 0.0, r],
+                    c_r,
+                    [0.0, 0.0, 1.0],
+                    p.rear_root_chord_m,
+                    p.rear_tip_chord_m,
+                    p.rear_span_m,
+                    math.radians(p.rear_sweep_deg),
+                    p.fin_thickness_ratio,
+                    root_extension=0.3 * r,
+                    root_extension_direction=[0.0, 0.0, -1.0],
+                    n_chord=nc,
+                    n_span=ns,
+                    tag="fin_dorsal",
+                ),
             )
         )
     ref = Reference(math.pi * r**2, p.diameter_m, (p.moment_reference_x_m, 0.0, 0.0), p.diameter_m)
-    return union(parts, ref, symmetric=True)
+    return Assembly(tuple(parts), ref, symmetric=True)
 
 
 def starship_radii(p: StarshipParameters) -> tuple[None, float]:
@@ -203,4 +215,6 @@ STARSHIP = Family(
     build_starship,
     "Starship-like vehicle with actuated fins (seed 002)",
     starship_radii,
+    starship_assembly,
+    STARSHIP_CONTROLS,
 )
