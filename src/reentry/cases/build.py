@@ -37,6 +37,7 @@ from reentry.errors import InputError
 from reentry.geometry.families import ReferenceOverride, get_family
 from reentry.geometry.mesh import Reference
 from reentry.mdo import AeroOptions, EvaluationOptions, GuidanceDesign, Mission, VehicleDesign
+from reentry.mdo.chain import LandingOptions
 from reentry.mdo.optimize import OptimizerSettings
 from reentry.mdo.study import Constraint, DesignVariable, Objective, Study
 from reentry.planet import EARTH, Planet
@@ -278,15 +279,16 @@ def corridor_limits(spec: ThermalSpec | None, source: str) -> CorridorLimits:
 def evaluation_options(
     case: CaseFile, source: str, tps: bool = False, corridor: bool = False
 ) -> EvaluationOptions:
-    """The analyses a job runs: flight aerodynamics of the mesh, TPS design (``tps``), corridor output."""
+    """The analyses a job runs: flight aerodynamics of the mesh, TPS design (``tps``), corridor output, and
+    the landing check when the case has a ``[landing]`` table."""
     v = case.vehicle
     aero = aero_options(v.aero) if v is not None and not v.aero_table_file else None
-    return EvaluationOptions(
-        aero,
-        tps_options(case.thermal, source) if tps else None,
-        corridor_limits(case.thermal, source),
-        corridor,
-    )
+    land = None
+    if case.landing is not None:
+        la = case.landing
+        land = LandingOptions(la.mach, deg2rad(la.alpha_deg), la.density_kg_m3)
+    tps_opts = tps_options(case.thermal, source) if tps else None
+    return EvaluationOptions(aero, tps_opts, corridor_limits(case.thermal, source), corridor, land)
 
 
 #: mission-table names of guidance parameters a study may vary, and their GuidanceDesign fields

@@ -562,6 +562,15 @@ class ThermalSpec(_Model):
         return self
 
 
+class LandingSpec(_Model):
+    """``[landing]``: the landing check of a design evaluation (000 waypoint 4): lift by the subsonic panel
+    method at this Mach number and angle of attack, and the touchdown speed it gives at this density."""
+
+    mach: float = Field(0.3, gt=0.0, lt=0.9, description="landing Mach number, 0..0.9")
+    alpha_deg: float = Field(10.0, ge=0.0, le=30.0, description="landing angle of attack [deg], 0..30")
+    density_kg_m3: float = Field(1.225, gt=0.0, le=2.0, description="air density at touchdown [kg/m^3]")
+
+
 class CaseFile(_Model):
     """A whole case file."""
 
@@ -572,5 +581,6 @@ class CaseFile(_Model):
     study: StudySpec | None = None
     grid: GridSpec | None = None
     thermal: ThermalSpec | None = None
+    landing: LandingSpec | None = None
     atmosphere: AtmosphereSpec = AtmosphereSpec()
     planet: PlanetSpec = PlanetSpec()

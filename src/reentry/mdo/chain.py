@@ -7,6 +7,7 @@ case file and writes their outputs.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -14,8 +15,12 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from reentry.aero.coefficients import FlightConditions
 from reentry.aero.database import Grid, evaluate_mesh
+from reentry.aero.lowspeed import touchdown_speed
 from reentry.aero.model import PressureModel
+from reentry.aero.options import RegimeOptions
+from reentry.aero.regimes import MultiRegimeModel
 from reentry.atmosphere import US76_ATMOSPHERE
 from reentry.corridor.boundaries import Corridor
 from reentry.corridor.setup import CorridorLimits, vehicle_corridor
@@ -59,6 +64,42 @@ def flight_aero(vehicle: Vehicle, options: AeroOptions) -> TableAero:
     ca, cn = c["CA"][:, :, 0, 0], c["CN"][:, :, 0, 0]
     a = alpha[None, :]
     return TableAero(np.array(mach), alpha, cn * np.cos(a) - ca * np.sin(a), ca * np.cos(a) + cn * np.sin(a))
+
+
+@dataclass(frozen=True)
+class LandingOptions:
+    """The landing check (000's waypoint 4): lift at Mach ``mach`` and angle of attack ``alpha`` [rad] by the
+    subsonic panel method (Prandtl–Glauert, with the low-speed friction), and the touchdown speed that lift
+    gives at sea-level density ``density`` [kg/m³]."""
+
+    mach: float = 0.3
+    alpha: float = math.radians(10.0)
+    density: float = 1.225
+
+
+@dataclass(frozen=True)
+class Landing:
+    """Landing-waypoint lift and drag coefficients, L/D, and the touchdown speed [m/s] (NaN: no lift)."""
+
+    lift_coefficient: float
+    drag_coefficient: float
+    lift_to_drag: float
+    touchdown_speed: float
+
+
+def landing(vehicle: Vehicle, mass: float, options: LandingOptions, aero: AeroOptions) -> Landing:
+    """The landing check of :class:`LandingOptions` on the vehicle's own mesh."""
+    if vehicle.mesh is None:
+        raise ParameterError("landing", f"vehicle {vehicle.name!r} has no mesh for the subsonic panel method")
+    base = aero.regimes if isinstance(aero.regimes, RegimeOptions) else RegimeOptions()
+    regimes = dataclasses.replace(
+        base, potential=dataclasses.replace(base.potential, compressibility="prandtl_glauert"), only=None
+    )
+    model = MultiRegimeModel(vehicle.mesh, aero.model, None, regimes, vehicle.reference)
+    c = model.coefficients(FlightConditions.grid(options.mach, [options.alpha], 0.0, 0.0))
+    cl, cd = float(c.CL[0]), float(c.CD[0])
+    v = float(touchdown_speed(mass, vehicle.reference.area, cl, options.density))
+    return Landing(cl, cd, cl / cd if cd > 0.0 else math.nan, v)
 
 
 @dataclass(frozen=True)

@@ -14,7 +14,16 @@ from reentry.geometry.families import ReferenceOverride, get_family
 from reentry.geometry.mesh import Reference
 from reentry.geometry.vehicle import Vehicle, table_vehicle, vehicle_from_mesh
 from reentry.mass import MassBreakdown, MassItem
-from reentry.mdo.chain import AeroOptions, Mission, corridor_of, flight_aero, flight_inputs
+from reentry.mdo.chain import (
+    AeroOptions,
+    Landing,
+    LandingOptions,
+    Mission,
+    corridor_of,
+    flight_aero,
+    flight_inputs,
+    landing,
+)
 from reentry.thermal.design import TPSDesign, TPSOptions, design_tps
 from reentry.thermal.heating import PanelHeating, panel_heating
 from reentry.trajectory import TableAero, simulate
@@ -53,13 +62,14 @@ class VehicleDesign:
 
 @dataclass(frozen=True)
 class EvaluationOptions:
-    """The analyses' settings: flight-table aerodynamics, TPS design (``None``: no heating/TPS) and
-    corridor limits (for a drag-tracking reference and the corridor output)."""
+    """The analyses' settings: flight-table aerodynamics, TPS design (``None``: no heating/TPS), corridor
+    limits (for a drag-tracking reference and the corridor output) and the landing check (``None``: none)."""
 
     aero: AeroOptions | None = None
     tps: TPSOptions | None = None
     corridor: CorridorLimits | None = None
     corridor_output: bool = False
+    landing: LandingOptions | None = None
 
 
 @dataclass(frozen=True)
@@ -76,6 +86,7 @@ class Evaluation:
     mass: MassBreakdown
     corridor: Corridor | None
     failure: str | None = None
+    landing: Landing | None = None
 
     @property
     def feasible(self) -> bool:
@@ -123,12 +134,17 @@ def evaluate(
         tps = design_tps(vehicle.mesh, heating, options.tps)
     mass, over = mass_breakdown(vehicle.require_mass(), tps)
     corridor = corridor_of(fi.model, vehicle, mission, options.corridor) if options.corridor_output else None
+    land = None
+    if options.landing is not None:
+        if options.aero is None:
+            raise ParameterError("landing", "the landing check needs the vehicle's aerodynamic options")
+        land = landing(vehicle, mass.total, options.landing, options.aero)
     failure = None
     if tr.stop_reason in FAILED_STOPS:
         failure = f"the entry ended on {tr.stop_reason} at t = {tr.time[-1]:.0f} s"
     elif over:
         failure = f"the TPS ({tps.mass:.0f} kg) is heavier than the entry mass ({vehicle.mass:.0f} kg)"
-    return Evaluation(vehicle, aero, tr, heating, tps, mass, corridor, failure)
+    return Evaluation(vehicle, aero, tr, heating, tps, mass, corridor, failure, land)
 
 
 def mass_breakdown(entry_mass: float, tps: TPSDesign | None) -> tuple[MassBreakdown, bool]:

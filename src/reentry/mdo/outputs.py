@@ -34,8 +34,11 @@ def _tps(ev: Evaluation):
 
 
 def _touchdown(ev: Evaluation) -> float:
+    # the landing check's lift-carries-weight speed where the study asks for it, else the speed of a
+    # flight that reached the ground (NaN for one that did not)
+    if ev.landing is not None:
+        return ev.landing.touchdown_speed
     tr = ev.trajectory
-    # a touchdown speed exists only for a flight that reached the ground
     return float(tr.speed[-1]) if tr.stop_reason == "altitude floor" else math.nan
 
 
@@ -84,7 +87,7 @@ OUTPUTS: dict[str, Output] = {
         Output(
             "touchdown_speed_m_s",
             "m/s",
-            "speed at the ground (NaN if the flight did not reach it)",
+            "touchdown speed: the landing check's, else the speed at the ground",
             _touchdown,
         ),
         Output(
