@@ -92,12 +92,21 @@ def test_low_speed_friction_closed_forms_and_direction():
         body_form_factor(0.0)
 
 
-def test_panel_method_refuses_open_large_and_degenerate_meshes():
+def test_panel_method_refuses_open_and_degenerate_meshes_and_coarsens_large_ones():
+    """No panel limit: a mesh above ``solve_panels`` is solved on a coarsened copy (closed, same tags),
+    and per-panel results are carried back to the mesh given."""
     m = sphere(1.0, 16)
     with pytest.raises(MeshError, match="closed mesh"):
         PotentialSolver(m.subset(np.arange(m.n_panels) > 3))
-    with pytest.raises(MeshError, match="too large"):
-        PotentialSolver(m, PotentialOptions(max_panels=10))
+    fine = sphere(1.0, 32)  # 512 panels
+    solver = PotentialSolver(fine, PotentialOptions(solve_panels=300))
+    assert solver.source_mesh is fine and 280 <= solver.mesh.n_panels <= 300 and solver.mesh.is_closed
+    cp = solver.on_source(solver.solve([[1.0, 0.0, 0.0]]).cp)
+    assert cp.shape == (1, fine.n_panels)
+    # the sphere's stagnation point (C_p = 1) and its equator (−5/4) survive the coarsening
+    assert cp.max() == pytest.approx(1.0, abs=0.1) and cp.min() == pytest.approx(-1.25, abs=0.15)
+    with pytest.raises(ValueError, match="solve_panels"):
+        PotentialOptions(solve_panels=10)
     with pytest.raises(ValueError, match="compressibility"):
         PotentialOptions(compressibility="goethe")
 

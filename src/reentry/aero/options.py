@@ -10,7 +10,7 @@ from dataclasses import dataclass, field, replace
 from reentry.aero.names import BAND_REGIMES, COMPRESSIBILITY, INDUCED_DRAG, REGIMES
 from reentry.errors import InputError
 
-MAX_PANELS = 12_000  # a dense 12,000² matrix is 1.15 GB; beyond that ask for a coarser mesh
+SOLVE_PANELS = 8_000  # panels the dense solve takes; finer meshes are solved on a coarsened copy
 GOTHERT_BETA_NODES = (1.0, 0.8, 0.6, 0.4)  # β = √(1 − M²) of the solved bodies: Mach 0, 0.6, 0.8, 0.917
 GOTHERT_MACH_LIMIT = math.sqrt(1.0 - min(GOTHERT_BETA_NODES) ** 2)
 BLEND_STEP = 0.005  # Mach step of the central differences at the blend boundaries
@@ -27,7 +27,9 @@ class PotentialOptions:
     any); wake_length: wake length in reference lengths; base_tags: panels of blunt flat-bottomed bases
     whose lower rim sheds a wake as a thick trailing edge (default none: on a body of revolution it
     over-predicts lift); far_field: distance in panel diameters beyond
-    which point-singularity approximations are used; max_panels: refuse larger meshes (dense matrices);
+    which point-singularity approximations are used; solve_panels: a mesh with more panels is solved on
+    a coarsened copy of about this many (the dense matrix grows as its square, its factorization as its
+    cube; 0: always the mesh as given);
     max_aspect_ratio: panels with (longest edge)² / area above it are slivers whose μ is the mean of
     their neighbours' instead of a collocation equation of their own.
     """
@@ -39,7 +41,7 @@ class PotentialOptions:
     wake_length: float = 30.0
     base_tags: tuple[str, ...] = ()
     far_field: float = 6.0
-    max_panels: int = MAX_PANELS
+    solve_panels: int = SOLVE_PANELS
     max_aspect_ratio: float = 200.0
 
     def __post_init__(self) -> None:
@@ -56,6 +58,10 @@ class PotentialOptions:
                 "",
                 "trailing_edge_angle must be in [60, 180) deg, "
                 f"got {math.degrees(self.trailing_edge_angle):g} deg",
+            )
+        if self.solve_panels and self.solve_panels < 50:
+            raise InputError(
+                "", f"solve_panels must be 0 (no coarsening) or at least 50, got {self.solve_panels}"
             )
         if not self.wake_length > 0.0 or not self.far_field >= 2.0:
             raise InputError("", "wake_length must be positive and far_field at least 2 panel diameters")

@@ -11,6 +11,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import scipy.linalg
+import scipy.sparse as sp
 from numba import njit, prange
 from numpy.typing import NDArray
 
@@ -131,3 +133,105 @@ def _flat_panels(mesh: Mesh) -> tuple[FloatArray, NDArray[np.int64], FloatArray,
     nverts = np.where(tri, 3, 4).astype(np.int64)
     diam = np.linalg.norm(corners - cen[:, None, :], axis=2).max(axis=1) * 2.0
     return np.ascontiguousarray(corners), nverts, diam, np.ascontiguousarray(cen)
+
+
+def solve_dense(d: FloatArray, rhs: FloatArray, rtol: float = 1e-13, max_refinements: int = 8) -> FloatArray:
+    """D⁻¹ rhs for the dense collocation matrix: LU in single precision (half the memory traffic and
+    about three times faster than double) and iterative refinement of the residual in double precision
+    until ‖rhs − D x‖ ≤ ``rtol`` ‖rhs‖ per column — the double-precision solution, the refinement
+    converging by a factor ~ cond(D) × 6e-8 per pass (a few passes for the well-conditioned
+    second-kind panel equations). Falls back to a double-precision LU where it does not converge."""
+    lu = scipy.linalg.lu_factor(d.astype(np.float32), check_finite=False)
+    x = scipy.linalg.lu_solve(lu, rhs.astype(np.float32), check_finite=False).astype(np.float64)
+    scale = np.maximum(np.abs(rhs).max(axis=0), 1e-300)
+    for _ in range(max_refinements):
+        r = rhs - d @ x
+        if np.all(np.abs(r).max(axis=0) <= rtol * scale):
+            return x
+        x += scipy.linalg.lu_solve(lu, r.astype(np.float32), check_finite=False)
+    return scipy.linalg.lu_solve(scipy.linalg.lu_factor(d, check_finite=False), rhs, check_finite=False)
+
+
+# ---------------------------------------------------------------------------------------- sparse operators
+
+
+def _vertex_neighbours(mesh: Mesh) -> sp.csr_matrix:
+    """Panels sharing at least one vertex (sparse adjacency, the diagonal included)."""
+    n_pan = mesh.n_panels
+    rows = np.repeat(np.arange(n_pan), 4)
+    inc = sp.csr_matrix((np.ones(rows.size), (mesh.panels.reshape(-1), rows)), shape=(mesh.n_vertices, n_pan))
+    return (inc.T @ inc).tocsr()
+
+
+def _slivers(mesh: Mesh, corners: FloatArray, max_aspect: float) -> NDArray[np.bool_]:
+    """Panels whose longest edge squared over area exceeds ``max_aspect`` (an equilateral triangle: 2.3,
+    a 10:1 rectangle: 10)."""
+    edges = np.linalg.norm(corners - np.roll(corners, -1, axis=1), axis=2).max(axis=1)
+    return edges**2 > max_aspect * mesh.areas
+
+
+def _gradient_operator(
+    mesh: Mesh, upper: NDArray[np.intp], lower: NDArray[np.intp], cen: FloatArray
+) -> sp.csr_matrix:
+    """Sparse (3P, P) matrix giving the tangential surface gradient of a per-panel field (rows 3i..3i+2).
+
+    Least squares of a linear field in each panel's tangent plane over the panels sharing a vertex with
+    it, weighted by 1/d², leaving out neighbours across trailing edges and those whose normal differs by
+    more than 90° (the field is not smooth there). Vectorized over all (panel, neighbour) pairs: the 2×2
+    normal equations of every panel are summed with ``bincount`` and inverted in closed form."""
+    n_pan = mesh.n_panels
+    nrm = mesh.normals
+    adj = _vertex_neighbours(mesh).tocoo()
+    i, j = adj.row.astype(np.intp), adj.col.astype(np.intp)
+    keep = (i != j) & (np.einsum("ij,ij->i", nrm[i], nrm[j]) > 0.0)
+    if upper.size:  # the two panels of each trailing-edge edge (``upper``, ``lower``)
+        blocked = np.concatenate([upper * n_pan + lower, lower * n_pan + upper])
+        keep &= ~np.isin(i * n_pan + j, blocked)
+    i, j = i[keep], j[keep]
+    # a tangent basis per panel: e1 = n × (x̂, or ŷ where n is near x̂), e2 = n × e1
+    axis = np.where(np.abs(nrm[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
+    e1 = np.cross(nrm, axis)
+    e1 /= np.linalg.norm(e1, axis=1, keepdims=True)
+    e2 = np.cross(nrm, e1)
+    d = cen[j] - cen[i]
+    x = np.einsum("ij,ij->i", d, e1[i])
+    y = np.einsum("ij,ij->i", d, e2[i])
+    w = 1.0 / np.maximum(np.einsum("ij,ij->i", d, d), 1e-300)
+    mxx = np.bincount(i, x * x * w, n_pan)
+    mxy = np.bincount(i, x * y * w, n_pan)
+    myy = np.bincount(i, y * y * w, n_pan)
+    det = mxx * myy - mxy * mxy
+    count = np.bincount(i, minlength=n_pan)
+    sound = (count >= 2) & (np.abs(det) >= 1e-12 * (mxx + myy) ** 2)
+    pick = sound[i]
+    i, j, x, y, w = i[pick], j[pick], x[pick], y[pick], w[pick]
+    det = det[i]
+    # coefficients of (μ_j − μ_i) in the gradient's two tangent components: M⁻¹ (x w, y w)
+    c1 = (myy[i] * x - mxy[i] * y) * w / det
+    c2 = (mxx[i] * y - mxy[i] * x) * w / det
+    g3 = e1[i] * c1[:, None] + e2[i] * c2[:, None]  # (pairs, 3)
+    diag = np.zeros((n_pan, 3))
+    np.add.at(diag, i, -g3)
+    rows = np.concatenate(
+        [
+            (3 * i[:, None] + np.arange(3)).reshape(-1),
+            3 * np.arange(n_pan).repeat(3) + np.tile(np.arange(3), n_pan),
+        ]
+    )
+    cols = np.concatenate([np.repeat(j, 3), np.repeat(np.arange(n_pan), 3)])
+    vals = np.concatenate([g3.reshape(-1), diag.reshape(-1)])
+    keep = np.concatenate([np.ones(3 * i.size, bool), np.repeat(sound, 3)])
+    return sp.csr_matrix((vals[keep], (rows[keep], cols[keep])), shape=(3 * n_pan, n_pan))
+
+
+def _sliver_rows(mesh: Mesh, slivers: NDArray[np.bool_], d: FloatArray, rhs: FloatArray) -> None:
+    """In place: each sliver's equation becomes μ_i = the area-weighted mean μ of its sound neighbours."""
+    adj = _vertex_neighbours(mesh)
+    for i in np.nonzero(slivers)[0]:
+        nb = adj.indices[adj.indptr[i] : adj.indptr[i + 1]]
+        nb = nb[(nb != i) & ~slivers[nb] & (mesh.normals[nb] @ mesh.normals[i] > 0.0)]
+        d[i, :] = 0.0
+        d[i, i] = 1.0
+        rhs[i] = 0.0
+        if nb.size:
+            d[i, nb] = -mesh.areas[nb] / mesh.areas[nb].sum()

@@ -35,16 +35,22 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
-import scipy.sparse as sp
 from numpy.typing import ArrayLike, NDArray
 
 from reentry.aero.coefficients import AeroCoefficients, FlightConditions, body_axes
 from reentry.aero.options import GOTHERT_BETA_NODES, PotentialOptions
-from reentry.aero.panel_kernels import _flat_panels, _influence
+from reentry.aero.panel_kernels import (
+    _flat_panels,
+    _gradient_operator,
+    _influence,
+    _sliver_rows,
+    _slivers,
+    solve_dense,
+)
 from reentry.aero.pressure import base_cp
 from reentry.errors import InputError
 from reentry.geometry.mesh import Mesh, MeshError, Reference
+from reentry.geometry.remesh import coarsened, nearest_panels
 
 FloatArray = NDArray[np.float64]
 
@@ -180,62 +186,37 @@ def _wake_panels(mesh: Mesh, te: TrailingEdges, length: float):
     return np.ascontiguousarray(corners), nrm, cen, areas, diam
 
 
-def _vertex_neighbours(mesh: Mesh) -> sp.csr_matrix:
-    """Panels sharing at least one vertex (sparse adjacency, the diagonal included)."""
-    n_pan = mesh.n_panels
-    rows = np.repeat(np.arange(n_pan), 4)
-    inc = sp.csr_matrix((np.ones(rows.size), (mesh.panels.reshape(-1), rows)), shape=(mesh.n_vertices, n_pan))
-    return (inc.T @ inc).tocsr()
+def solve_mesh(mesh: Mesh, options: PotentialOptions) -> Mesh:
+    """The mesh the panel method solves: ``mesh`` itself, or above ``options.solve_panels`` panels its
+    coarsened copy (the same surface, tags and reference quantities; 0: never coarsen)."""
+    target = options.solve_panels
+    return coarsened(mesh, target) if target and mesh.n_panels > target else mesh
 
 
-def _slivers(mesh: Mesh, corners: FloatArray, max_aspect: float) -> NDArray[np.bool_]:
-    """Panels whose longest edge squared over area exceeds ``max_aspect`` (an equilateral triangle: 2.3,
-    a 10:1 rectangle: 10)."""
-    edges = np.linalg.norm(corners - np.roll(corners, -1, axis=1), axis=2).max(axis=1)
-    return edges**2 > max_aspect * mesh.areas
-
-
-def _gradient_operator(mesh: Mesh, te: TrailingEdges, cen: FloatArray) -> sp.csr_matrix:
-    """Sparse (3P, P) matrix giving the tangential surface gradient of a per-panel field (rows 3i..3i+2).
-
-    Least squares of a linear field in each panel's tangent plane over the panels sharing a vertex with
-    it, weighted by 1/d², leaving out neighbours across trailing edges and those whose normal differs by
-    more than 90° (the field is not smooth there)."""
-    n_pan = mesh.n_panels
-    nrm = mesh.normals
-    adj = _vertex_neighbours(mesh)
-    blocked = set()
-    for u, lo in zip(te.upper.tolist(), te.lower.tolist(), strict=True):
-        blocked.add((u, lo))
-        blocked.add((lo, u))
-    rows, cols, vals = [], [], []
-    for i in range(n_pan):
-        nb = adj.indices[adj.indptr[i] : adj.indptr[i + 1]]
-        nb = nb[(nb != i) & (nrm[nb] @ nrm[i] > 0.0)]
-        if blocked:
-            nb = np.array([j for j in nb if (i, j) not in blocked], dtype=np.intp)
-        if nb.size < 2:
-            continue
-        e1 = np.cross(nrm[i], [1.0, 0.0, 0.0] if abs(nrm[i, 0]) < 0.9 else [0.0, 1.0, 0.0])
-        e1 /= np.linalg.norm(e1)
-        e2 = np.cross(nrm[i], e1)
-        d = cen[nb] - cen[i]
-        xy = np.stack([d @ e1, d @ e2], axis=1)
-        w = 1.0 / np.maximum(np.einsum("ij,ij->i", d, d), 1e-300)
-        a = xy * w[:, None]
-        m = xy.T @ a
-        if abs(np.linalg.det(m)) < 1e-12 * np.trace(m) ** 2:
-            continue
-        coef = np.linalg.solve(m, a.T)  # (2, k): gradient = coef @ (μ_nb − μ_i)
-        g3 = np.outer(e1, coef[0]) + np.outer(e2, coef[1])  # (3, k)
-        for r in range(3):
-            rows.extend([3 * i + r] * nb.size)
-            cols.extend(nb.tolist())
-            vals.extend(g3[r].tolist())
-            rows.append(3 * i + r)
-            cols.append(i)
-            vals.append(-float(g3[r].sum()))
-    return sp.csr_matrix((vals, (rows, cols)), shape=(3 * n_pan, n_pan))
+def _collocation_system(mesh: Mesh, edges: TrailingEdges, flat, options: PotentialOptions):
+    """The doublet matrix with the wake's Kutta terms (P, P) and the right-hand sides of the three unit
+    freestream directions (P, 3); the source matrix is used and dropped here."""
+    corners, nverts, diam, cen = flat
+    nrm = np.ascontiguousarray(mesh.normals)
+    own = np.arange(mesh.n_panels, dtype=np.int64)
+    d, s = _influence(cen, corners, nverts, nrm, cen, mesh.areas, diam, options.far_field, own)
+    rhs = s @ nrm
+    del s
+    ref_length = mesh.reference.length if mesh.reference is not None else mesh.length
+    if edges.count:
+        wc, wn, wcen, wa, wd = _wake_panels(mesh, edges, options.wake_length * ref_length)
+        wnv = np.full(edges.count, 4, np.int64)
+        none = np.full(mesh.n_panels, -1, np.int64)
+        w, _ = _influence(cen, wc, wnv, wn, wcen, wa, wd, options.far_field, none)
+        # μ_w = μ_upper − μ_lower: the wake columns go to the columns of the edges' panels (a panel can
+        # border several trailing-edge edges), through a small dense incidence of those columns only
+        cols, at = np.unique(np.concatenate([edges.upper, edges.lower]), return_inverse=True)
+        incidence = np.zeros((edges.count, cols.size))
+        k = np.arange(edges.count)
+        np.add.at(incidence, (k, at[: edges.count]), 1.0)
+        np.add.at(incidence, (k, at[edges.count :]), -1.0)
+        d[:, cols] += w @ incidence
+    return d, rhs
 
 
 # ---------------------------------------------------------------------------------------------- solver
@@ -254,57 +235,48 @@ class PotentialSolution:
 
 
 class PotentialSolver:
-    """Panel method for one closed mesh. Construction builds the influence matrices, LU-factorizes the
+    """Panel method for one closed mesh. Construction builds the influence matrices, factorizes the
     doublet matrix and solves for the three unit freestream directions; :meth:`solve` for any α, β is
-    then a (P, 3) product plus the surface gradient. ``matrix_bytes``: memory of the two dense
+    then a (P, 3) product plus the surface gradient. A mesh of more than ``options.solve_panels`` panels
+    is solved on a coarsened copy of about that many (:func:`reentry.geometry.remesh.coarsened`, same
+    surface and tags): then ``mesh`` is that copy, ``source_mesh`` the mesh given, and
+    :meth:`on_source` carries per-panel results back to it. ``matrix_bytes``: memory of the dense
     matrices during construction (freed afterwards); ``collocation``: the flat panels' centroids (P, 3)."""
 
     def __init__(self, mesh: Mesh, options: PotentialOptions | None = None) -> None:
         self.options = options or PotentialOptions()
-        if mesh.n_panels > self.options.max_panels:
-            raise MeshError(
-                f"the panel method's dense matrix for {mesh.n_panels} panels is too large (limit "
-                f"{self.options.max_panels}); use a coarser mesh (e.g. a larger panel_size_m)"
-            )
         if np.any(mesh.areas <= 0.0):
             raise MeshError(f"{int(np.sum(mesh.areas <= 0.0))} panels have zero area; repair the mesh first")
+        self.source_mesh = mesh
+        mesh = solve_mesh(mesh, self.options)
         self.mesh = mesh
         self.edges = trailing_edges(mesh, self.options)
-        corners, nverts, diam, cen = _flat_panels(mesh)
-        nrm = np.ascontiguousarray(mesh.normals)
-        own = np.arange(mesh.n_panels, dtype=np.int64)
-        d, s = _influence(cen, corners, nverts, nrm, cen, mesh.areas, diam, self.options.far_field, own)
-        ref_length = mesh.reference.length if mesh.reference is not None else mesh.length
-        if self.edges.count:
-            wc, wn, wcen, wa, wd = _wake_panels(mesh, self.edges, self.options.wake_length * ref_length)
-            wnv = np.full(self.edges.count, 4, np.int64)
-            none = np.full(mesh.n_panels, -1, np.int64)
-            w, _ = _influence(cen, wc, wnv, wn, wcen, wa, wd, self.options.far_field, none)
-            np.add.at(d, (slice(None), self.edges.upper), w)
-            np.subtract.at(d, (slice(None), self.edges.lower), w)
-        rhs = s @ nrm
+        corners, _, _, cen = flat = _flat_panels(mesh)
+        d, rhs = _collocation_system(mesh, self.edges, flat, self.options)
         # sliver panels (e.g. from mesh unions) make ill-posed collocation equations: theirs are replaced
         # by μ_i = the area-weighted mean of the μ of their sound vertex neighbours
         slivers = _slivers(mesh, corners, self.options.max_aspect_ratio)
         self.slivers = int(slivers.sum())
         if self.slivers:
-            adj = _vertex_neighbours(mesh)
-            for i in np.nonzero(slivers)[0]:
-                nb = adj.indices[adj.indptr[i] : adj.indptr[i + 1]]
-                nb = nb[(nb != i) & ~slivers[nb] & (mesh.normals[nb] @ mesh.normals[i] > 0.0)]
-                d[i, :] = 0.0
-                d[i, i] = 1.0
-                rhs[i] = 0.0
-                if nb.size:
-                    d[i, nb] = -mesh.areas[nb] / mesh.areas[nb].sum()
-        lu = scipy.linalg.lu_factor(d, overwrite_a=True, check_finite=False)
-        self.matrix_bytes = int(d.nbytes + s.nbytes)
-        # σ = −N d is linear in the freestream direction d, so μ = D⁻¹ S N d: three back-substitutions
-        # (one per axis) give the doublets of every flight condition as a (P, 3) product
-        self.unit_doublets = scipy.linalg.lu_solve(lu, rhs, check_finite=False)
-        del d, s, lu
+            _sliver_rows(mesh, slivers, d, rhs)
+        self.matrix_bytes = int(2 * d.nbytes)
+        # σ = −N d is linear in the freestream direction d, so μ = D⁻¹ S N d: three solves (one per axis)
+        # give the doublets of every flight condition as a (P, 3) product
+        self.unit_doublets = solve_dense(d, rhs)
+        del d
         self.collocation = cen
-        self.gradient = _gradient_operator(mesh, self.edges, cen)
+        self.gradient = _gradient_operator(mesh, self.edges.upper, self.edges.lower, cen)
+        self._source_map: NDArray[np.intp] | None = None
+
+    def on_source(self, values: ArrayLike) -> FloatArray:
+        """Per-panel values (..., P) of the solved mesh on the panels of ``source_mesh`` (..., P_source):
+        each source panel takes the value of the nearest solved panel of its tag."""
+        v = np.asarray(values, float)
+        if self.mesh is self.source_mesh:
+            return v
+        if self._source_map is None:
+            self._source_map = nearest_panels(self.source_mesh, self.mesh)
+        return v[..., self._source_map]
 
     def solve(self, directions: ArrayLike) -> PotentialSolution:
         """Incompressible flow for unit freestream directions (k, 3) (geometry frame)."""
@@ -464,11 +436,14 @@ class GothertModel:
     ) -> None:
         if not nodes or any(not 0.0 < b <= 1.0 for b in nodes) or len(set(nodes)) != len(nodes):
             raise InputError("", f"Göthert nodes must be distinct values of β in (0, 1], got {nodes}")
-        self.mesh = mesh
         self.options = options or PotentialOptions(compressibility="gothert")
+        # one coarsened copy for all the compressed bodies, so that every node solves the same panels
+        self.source_mesh = mesh
+        self.mesh = solve_mesh(mesh, self.options)
         self.nodes = tuple(float(b) for b in nodes)
         self._solvers: dict[float, PotentialSolver] = {}
-        self.collocation = _flat_panels(mesh)[3]
+        self._source_map: NDArray[np.intp] | None = None
+        self.collocation = _flat_panels(self.mesh)[3]
 
     @property
     def mach_limit(self) -> float:
@@ -522,7 +497,15 @@ class GothertModel:
         total = np.zeros(self.mesh.n_panels)
         for w, beta in zip(weights, self.nodes, strict=True):
             total += w * beta * self.solver(beta).solve(_compressed_directions(d, beta)).cp[0] / beta**2
-        return total / b
+        return self._mapped(total / b)
+
+    def _mapped(self, values: FloatArray) -> FloatArray:
+        """Per-panel values of the solved (coarsened) mesh on the panels of ``source_mesh``."""
+        if self.mesh is self.source_mesh:
+            return values
+        if self._source_map is None:
+            self._source_map = nearest_panels(self.source_mesh, self.mesh)
+        return values[..., self._source_map]
 
     def coefficients_sums(
         self,

@@ -141,9 +141,10 @@ class MultiRegimeModel:
         if isinstance(solver, GothertModel):
             tags = self.pressure.base_tags
             raw = solver.coefficients_sums(c, self.reference, self.options.induced_drag, tags)
-            base = np.isin(self.mesh.tags, list(tags))
+            solved = solver.mesh  # the mesh the panel method solved (coarsened above solve_panels)
+            base = np.isin(solved.tags, list(tags))
             if base.any():
-                na = self.mesh.area_vectors[base]
+                na = solved.area_vectors[base]
                 r = solver.collocation[base] - np.asarray(self.reference.moment_point)
                 basis = np.concatenate([na, np.cross(r, na)], axis=1).sum(axis=0)
                 raw = raw - base_cp(c.mach)[:, None] * basis[None, :]
@@ -202,9 +203,8 @@ class MultiRegimeModel:
             cp = solver.surface_cp(mach, alpha, sideslip)
         else:
             d = FlightConditions(np.array([0.5]), np.array([alpha]), np.array([sideslip]), np.nan)
-            cp = compressible_cp(
-                solver.solve(d.flow_directions()).cp[0], mach, solver.options.compressibility
-            )
+            cp0 = solver.on_source(solver.solve(d.flow_directions()).cp[0])
+            cp = compressible_cp(cp0, mach, solver.options.compressibility)
         base = np.isin(self.mesh.tags, list(self.pressure.base_tags))
         cp[base] = base_cp(mach)
         return cp
