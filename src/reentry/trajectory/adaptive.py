@@ -19,7 +19,7 @@ from numba import njit
 from scipy.integrate import DOP853
 
 from reentry.trajectory.events import crossed, stop_values
-from reentry.trajectory.kernels import air_data, derivative, law_command
+from reentry.trajectory.kernels import air_data, derivative, law_command, law_state
 
 _EPS4 = 4.0 * np.finfo(float).eps
 _stop_values = njit(cache=True)(stop_values)
@@ -27,18 +27,18 @@ _crossed = njit(cache=True)(crossed)
 
 
 def tableau() -> tuple:
-    """(A, B, C, E3, E5, D, A_EXTRA, C_EXTRA) of SciPy's DOP853 as float arrays."""
+    """(A, B, C, E3, E5, D, A_EXTRA, C_EXTRA, B as one row) of SciPy's DOP853 as float arrays."""
     t = DOP853
-    return tuple(np.ascontiguousarray(np.asarray(x, float)) for x in (t.A, t.B, t.C, t.E3, t.E5, t.D, t.A_EXTRA, t.C_EXTRA))
+    parts = (t.A, t.B, t.C, t.E3, t.E5, t.D, t.A_EXTRA, t.C_EXTRA, np.asarray(t.B)[None, :])
+    return tuple(np.ascontiguousarray(np.asarray(x, float)) for x in parts)
 
 
-@njit(cache=True)
-def stage(y, ctx, out):
+@njit(cache=True, inline="always")
+def stage(y, d, w, fac, out):
     """dy/dt with the law's command at the state, law state frozen; returns (α, σ)"""
-    sysp, atm, aero, fac, law, frozen, scratch = ctx
-    r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, sysp, atm, fac)
-    alpha, bank = law_command(law, frozen, r, lon, lat, v, gam, psi, m, h, rho, mach, scratch)
-    derivative(y, r, lat, v, m, rho, mach, alpha, bank, sysp, aero, fac, out)
+    r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, d, fac)
+    alpha, bank = law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach)
+    derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, fac, out)
     return alpha, bank
 
 
@@ -51,7 +51,7 @@ def _rms(x, scale):
 
 
 @njit(cache=True)
-def initial_step(y0, f0, t_max, ctx, rtol, atol, work):
+def initial_step(y0, f0, t_max, d, w, fac, rtol, atol, work):
     """Hairer's initial step (SciPy's ``select_initial_step``, order 7)"""
     scale = atol + np.abs(y0) * rtol
     d0, d1 = _rms(y0, scale), _rms(f0, scale)
@@ -60,7 +60,7 @@ def initial_step(y0, f0, t_max, ctx, rtol, atol, work):
     f1 = np.empty_like(y0)
     for i in range(y0.size):
         work[i] = y0[i] + h0 * f0[i]
-    stage(work, ctx, f1)
+    stage(work, d, w, fac, f1)
     d2 = _rms(f1 - f0, scale) / h0
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = max(1e-6, h0 * 1e-3)
@@ -70,27 +70,31 @@ def initial_step(y0, f0, t_max, ctx, rtol, atol, work):
 
 
 @njit(cache=True)
-def _combine(K, coef, s, y, h, out):
-    """out = y + h Σ_j<s coef[j] K[j]"""
+def _combine(K, coef, row, s, y, h, out):
+    """out = y + h Σ_j<s coef[row, j] K[j]"""
     for i in range(y.size):
         acc = 0.0
         for j in range(s):
-            acc += K[j, i] * coef[j]
+            acc += K[j, i] * coef[row, j]
         out[i] = y[i] + acc * h
 
 
 @njit(cache=True)
-def try_step(t, y, h, K, tab, ctx, rtol, atol, y_new, work):
+def try_step(t, y, h, K, tab, d, w, fac, rtol, atol, y_new, work, f):
     """One DOP853 trial step from (t, y) with K[0] = f(y): y_new, K[12] = f(y_new); the error norm"""
     a, b, c, e3, e5 = tab[0], tab[1], tab[2], tab[3], tab[4]
     n_st = b.size
-    for s in range(1, n_st):
-        _combine(K, a[s], s, y, h, work)
-        stage(work, ctx, K[s])
-    _combine(K, b, n_st, y, h, y_new)
-    stage(y_new, ctx, K[n_st])
-    e5n, e3n = 0.0, 0.0
     n = y.size
+    for s in range(1, n_st + 1):
+        if s < n_st:
+            _combine(K, a, s, s, y, h, work)
+            stage(work, d, w, fac, f)
+        else:
+            _combine(K, tab[8], 0, n_st, y, h, y_new)
+            stage(y_new, d, w, fac, f)
+        for i in range(n):
+            K[s, i] = f[i]
+    e5n, e3n = 0.0, 0.0
     for i in range(n):
         sc = atol + max(abs(y[i]), abs(y_new[i])) * rtol
         x5, x3 = 0.0, 0.0
@@ -105,23 +109,25 @@ def try_step(t, y, h, K, tab, ctx, rtol, atol, y_new, work):
 
 
 @njit(cache=True)
-def dense_coefficients(t_old, h, y_old, y, f_old, f_new, K, tab, ctx, F, work):
+def dense_coefficients(t_old, h, y_old, y, f_old, K, tab, d, w, fac, F, work, f):
     """The 7 rows F of the dense output over the last step (three extra stages into K[13:16])"""
-    d, a_x, c_x = tab[5], tab[6], tab[7]
+    dd, a_x = tab[5], tab[6]
     n_st = tab[1].size
     for e in range(a_x.shape[0]):
         s = n_st + 1 + e
-        _combine(K, a_x[e], s, y_old, h, work)
-        stage(work, ctx, K[s])
+        _combine(K, a_x, e, s, y_old, h, work)
+        stage(work, d, w, fac, f)
+        for i in range(y.size):
+            K[s, i] = f[i]
     for i in range(y.size):
         dy = y[i] - y_old[i]
         F[0, i] = dy
         F[1, i] = h * f_old[i] - dy
-        F[2, i] = 2.0 * dy - h * (f_new[i] + f_old[i])
-        for r in range(d.shape[0]):
+        F[2, i] = 2.0 * dy - h * (K[n_st, i] + f_old[i])
+        for r in range(dd.shape[0]):
             acc = 0.0
-            for j in range(d.shape[1]):
-                acc += d[r, j] * K[j, i]
+            for j in range(dd.shape[1]):
+                acc += dd[r, j] * K[j, i]
             F[3 + r, i] = h * acc
 
 
@@ -138,26 +144,25 @@ def dense_at(t, t_old, h, y_old, F, out):
         out[i] = acc + y_old[i]
 
 
-@njit(cache=True)
-def _g(t, j, t_old, h, y_old, F, ctx, limits, work):
+@njit(cache=True, inline="always")
+def _g(t, j, t_old, h, y_old, F, d, fac, limits, work):
     dense_at(t, t_old, h, y_old, F, work)
-    sysp, atm, fac = ctx[0], ctx[1], ctx[3]
-    _, _, _, v, _, _, _, alt, _, mach = air_data(work, sysp, atm, fac)
+    _, _, _, v, _, _, _, alt, _, mach = air_data(work, d, fac)
     return _stop_values(alt, v, mach, limits[0], limits[1], limits[2], limits[3])[j]
 
 
 @njit(cache=True)
-def brent_root(j, a, b, fa, fb, t_old, h, y_old, F, ctx, limits, work):
+def brent_root(j, a, b, fa, fb, t_old, h, y_old, F, d, fac, limits, work):
     """Zero of stop function j of the dense output in [a, b] (fa, fb of opposite signs or fb = 0),
     Brent's method to |Δt| ≤ 4 ε (1 + |t|)"""
     if fb == 0.0:
         return b
     c, fc = a, fa
-    d = e = b - a
+    dx = e = b - a
     for _ in range(200):
         if (fb > 0) == (fc > 0):
             c, fc = a, fa
-            d = e = b - a
+            dx = e = b - a
         if abs(fc) < abs(fb):
             a, b, c = b, c, b
             fa, fb, fc = fb, fc, fb
@@ -177,29 +182,29 @@ def brent_root(j, a, b, fa, fb, t_old, h, y_old, F, ctx, limits, work):
                 q = -q
             p = abs(p)
             if 2.0 * p < min(3.0 * m * q - abs(tol * q), abs(e * q)):
-                e, d = d, p / q
+                e, dx = dx, p / q
             else:
-                d = e = m
+                dx = e = m
         else:
-            d = e = m
+            dx = e = m
         a, fa = b, fb
-        b += d if abs(d) > tol else (tol if m > 0 else -tol)
-        fb = _g(b, j, t_old, h, y_old, F, ctx, limits, work)
+        b += dx if abs(dx) > tol else (tol if m > 0 else -tol)
+        fb = _g(b, j, t_old, h, y_old, F, d, fac, limits, work)
     return b
 
 
-@njit(cache=True)
-def _record(k, t, y, ctx, ts, ys, ctl):
+@njit(cache=True, inline="always")
+def _record(k, t, y, d, w, fac, ts, ys, ctl):
     """output k: time, state and the controls flown there (the command with the frozen law state)"""
-    sysp, atm, aero, fac, law, frozen, scratch = ctx
-    r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, sysp, atm, fac)
+    r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, d, fac)
     ts[k] = t
-    ys[:, k] = y
-    ctl[0, k], ctl[1, k] = law_command(law, frozen, r, lon, lat, v, gam, psi, m, h, rho, mach, scratch)
+    for i in range(y.size):
+        ys[i, k] = y[i]
+    ctl[0, k], ctl[1, k] = law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach)
 
 
 @njit(cache=True)
-def _accepted_step(t, y, h_abs, t_max, K, tab, ctx, rtol, atol, y_new, work):
+def _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, work, f):
     """SciPy's step-size loop: (t_new, next |h|, RHS calls), t_new < t when the step became too small"""
     min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
     rejected, calls = False, 0
@@ -209,7 +214,7 @@ def _accepted_step(t, y, h_abs, t_max, K, tab, ctx, rtol, atol, y_new, work):
         t_new = min(t + h_abs, t_max)
         h = t_new - t
         h_abs = abs(h)
-        err = try_step(t, y, h, K, tab, ctx, rtol, atol, y_new, work)
+        err = try_step(t, y, h, K, tab, d, w, fac, rtol, atol, y_new, work, f)
         calls += 12
         if err < 1.0:
             factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** (-1.0 / 8.0))
@@ -221,70 +226,70 @@ def _accepted_step(t, y, h_abs, t_max, K, tab, ctx, rtol, atol, y_new, work):
 
 
 @njit(cache=True)
-def _stop_in_step(g_old, g_new, t_old, h, y_old, F, ctx, limits, work):
+def _stop_in_step(g_old, g_new, t_old, h, y_old, F, d, fac, limits, work):
     """(t_stop, code) of the earliest stop crossed over the step, code 0 when none"""
     t_stop, code = t_old + h, 0
     for j in range(4):
         if _crossed(g_old[j], g_new[j]):
-            tj = brent_root(j, t_old, t_old + h, g_old[j], g_new[j], t_old, h, y_old, F, ctx, limits, work)
+            tj = brent_root(j, t_old, t_old + h, g_old[j], g_new[j], t_old, h, y_old, F, d, fac, limits, work)
             if code == 0 or tj < t_stop:
                 t_stop, code = tj, j + 1
     return t_stop, code
 
 
 @njit(cache=True)
-def fly(y0, t_max, output_step, rtol, atol, sysp, atm, aero, fac, law, limits, tab):
-    """One guided trajectory (as :func:`.integrate.fly_adaptive`): output times, states (k, m), controls
-    (α, σ) at each output, stop code (−1: step size underflow), RHS calls."""
+def fly(y0, t_max, output_step, rtol, atol, d, fac, limits, tab):
+    """One guided trajectory (as :func:`.integrate.fly_adaptive`) of the pack ``d``: output times,
+    states (k, m), controls (α, σ) at each output, stop code (−1: step size underflow), RHS calls."""
     n = y0.size
-    frozen, scratch = law.state0.copy(), np.empty(3)
-    ctx = (sysp, atm, aero, fac, law, frozen, scratch)
+    w = law_state(d)
     K, F = np.empty((16, n)), np.empty((7, n))
-    work, y, y_new, f_old = np.empty(n), y0.copy(), np.empty(n), np.empty(n)
+    work, y, y_new, f_old, f = np.empty(n), y0.copy(), np.empty(n), np.empty(n), np.empty(n)
     n_max = int(t_max / output_step) + 3
     ts, ys, ctl = np.empty(n_max), np.empty((n, n_max)), np.empty((2, n_max))
-    stage(y, ctx, K[0])
-    _record(0, 0.0, y, ctx, ts, ys, ctl)
-    h_abs = initial_step(y, K[0], t_max, ctx, rtol, atol, work)
+    stage(y, d, w, fac, f)
+    K[0] = f
+    _record(0, 0.0, y, d, w, fac, ts, ys, ctl)
+    h_abs = initial_step(y, f, t_max, d, w, fac, rtol, atol, work)
     calls, n_out, i_out, t, code = 2, 1, 1, 0.0, 0
-    _, _, _, v, _, _, _, alt, _, mach = air_data(y, sysp, atm, fac)
-    g_old = _stop_values(alt, v, mach, limits[0], limits[1], limits[2], limits[3])
+    g_old = _stops(y, d, fac, limits)
     while True:
         f_old[:] = K[0]
-        t_new, h_abs, c = _accepted_step(t, y, h_abs, t_max, K, tab, ctx, rtol, atol, y_new, work)
+        t_new, h_abs, c = _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, work, f)
         calls += c
         if t_new < t:
             return ts[:n_out], ys[:, :n_out], ctl[:, :n_out], -1, calls
         h = t_new - t
-        _, _, _, v, _, _, _, alt, _, mach = air_data(y_new, sysp, atm, fac)
-        g_new = _stop_values(alt, v, mach, limits[0], limits[1], limits[2], limits[3])
+        g_new = _stops(y_new, d, fac, limits)
         finished = t_new >= t_max
-        dense = False
-        t_stop = t_new
         if any_crossed(g_old, g_new) or finished or i_out * output_step < t_new:
-            dense_coefficients(t, h, y, y_new, f_old, K[12], K, tab, ctx, F, work)
+            dense_coefficients(t, h, y, y_new, f_old, K, tab, d, w, fac, F, work, f)
             calls += 3
-            dense = True
-        if dense:
-            t_stop, code = _stop_in_step(g_old, g_new, t, h, y, F, ctx, limits, work)
+            t_stop, code = _stop_in_step(g_old, g_new, t, h, y, F, d, fac, limits, work)
             while i_out * output_step < t_stop - 1e-12 * max(1.0, t_stop) and n_out < n_max - 1:
                 dense_at(i_out * output_step, t, h, y, F, work)
-                _record(n_out, i_out * output_step, work, ctx, ts, ys, ctl)
+                _record(n_out, i_out * output_step, work, d, w, fac, ts, ys, ctl)
                 n_out, i_out = n_out + 1, i_out + 1
             if code or finished:
                 dense_at(t_stop, t, h, y, F, work)
-                _record(n_out, t_stop, work, ctx, ts, ys, ctl)
+                _record(n_out, t_stop, work, d, w, fac, ts, ys, ctl)
                 n_out += 1
         if code or finished:
             return ts[:n_out], ys[:, :n_out], ctl[:, :n_out], code, calls
         g_old = g_new
         # the law state advances once per accepted step, at its end
-        r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y_new, sysp, atm, fac)
-        law_command(law, frozen, r, lon, lat, v, gam, psi, m, alt, rho, mach, scratch)
-        frozen[:] = scratch
+        r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y_new, d, fac)
+        law_command(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)
+        w[0], w[1], w[2] = w[3], w[4], w[5]
         t = t_new
         y[:] = y_new
         K[0] = K[12]
+
+
+@njit(cache=True, inline="always")
+def _stops(y, d, fac, limits):
+    _, _, _, v, _, _, _, h, _, mach = air_data(y, d, fac)
+    return _stop_values(h, v, mach, limits[0], limits[1], limits[2], limits[3])
 
 
 @njit(cache=True)

@@ -39,6 +39,8 @@ from reentry.trajectory.kernels import (
     air_data,
     derivative,
     law_command,
+    law_state,
+    pack,
     side_coefficient,
     system_pack,
 )
@@ -60,9 +62,9 @@ TABLE_STEP = 5.0
 @njit(cache=True, inline="always")
 def _held_stage(t, y, args, out):
     """dy/dt with (α, σ) held, into out: the RK4 stage of the compiled path"""
-    sysp, atm, aero, fac, alpha, bank = args
-    r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, sysp, atm, fac)
-    derivative(y, r, lat, v, m, rho, mach, alpha, bank, sysp, aero, fac, out)
+    d, fac, alpha, bank = args
+    r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, d, fac)
+    derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, fac, out)
 
 
 _rk4_step = njit(cache=True)(rk4_step_for(_held_stage))
@@ -71,14 +73,14 @@ _crossed = njit(cache=True)(crossed)
 _crossing_weight = njit(cache=True)(crossing_weight)
 
 
-@njit(cache=True)
-def _stops(y, sysp, atm, fac, limits):
-    _, _, _, v, _, _, _, h, _, mach = air_data(y, sysp, atm, fac)
+@njit(cache=True, inline="always")
+def _stops(y, d, fac, limits):
+    _, _, _, v, _, _, _, h, _, mach = air_data(y, d, fac)
     return _stop_values(h, v, mach, limits[0], limits[1], limits[2], limits[3])
 
 
 @njit(cache=True)
-def _fly_one(y0, dt, t_max, out_step, sysp, atm, aero, law, limits, fac, heat_k, nose, record):
+def _fly_one(y0, dt, t_max, out_step, d, limits, fac, heat_k, nose, record):
     """One trajectory by the shared RK4 step and stops (as :func:`.integrate.fly_rk4`): the law commanded
     once per step at its start, its law state carried, the controls held. Returns peaks over the steps'
     starts (load factor [g], q [Pa], Sutton–Graves heat flux; zero when ``record``), end time, state, stop
@@ -89,17 +91,17 @@ def _fly_one(y0, dt, t_max, out_step, sysp, atm, aero, law, limits, fac, heat_k,
     ts, ys, ctl = np.empty(n_rec), np.empty((n, n_rec)), np.empty((2, n_rec))
     y, y_new = y0.copy(), np.empty(n)
     k = (np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n))
-    state, new = law.state0.copy(), np.empty(3)
-    g_old = _stops(y, sysp, atm, fac, limits)
+    w = law_state(d)
+    g_old = _stops(y, d, fac, limits)
     peak_g, peak_q, peak_h = 0.0, 0.0, 0.0
     t, i_rec, code, last = 0.0, 0, 0, -1
     alpha, bank = 0.0, 0.0
     while t < t_max - 1e-12:
         h = min(dt, t_max - t)
-        r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y, sysp, atm, fac)
-        alpha, bank = law_command(law, state, r, lon, lat, v, gam, psi, m, alt, rho, mach, new)
-        state[:] = new
-        lift, drag, side = derivative(y, r, lat, v, m, rho, mach, alpha, bank, sysp, aero, fac, k[0])
+        r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y, d, fac)
+        alpha, bank = law_command(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)
+        w[0], w[1], w[2] = w[3], w[4], w[5]
+        lift, drag, side = derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, fac, k[0])
         if record:
             slot = int(math.floor(t / out_step + 1e-9))
             if slot > last and i_rec < n_rec - 1:
@@ -111,8 +113,8 @@ def _fly_one(y0, dt, t_max, out_step, sysp, atm, aero, law, limits, fac, heat_k,
             peak_q = max(peak_q, 0.5 * rho * v * v)
             if nose > 0:
                 peak_h = max(peak_h, heat_k * math.sqrt(rho / nose) * v**3)
-        _rk4_step(t, y, h, (sysp, atm, aero, fac, alpha, bank), k, y_new)
-        g_new = _stops(y_new, sysp, atm, fac, limits)
+        _rk4_step(t, y, h, (d, fac, alpha, bank), k, y_new)
+        g_new = _stops(y_new, d, fac, limits)
         for j in range(4):
             if _crossed(g_old[j], g_new[j]):
                 w = _crossing_weight(g_old[j], g_new[j])
@@ -131,7 +133,7 @@ def _fly_one(y0, dt, t_max, out_step, sysp, atm, aero, law, limits, fac, heat_k,
 
 
 @njit(cache=True, parallel=True)
-def _batch(y0s, dt, t_max, sysp, atm, aero, law, limits, facs, heat_k, nose):
+def _batch(y0s, dt, t_max, d, limits, facs, heat_k, nose):
     """Every trajectory of the batch on its own (prange): rows peak g, q, heat flux, end time, end
     state (7), stop code."""
     n = y0s.shape[1]
@@ -139,7 +141,7 @@ def _batch(y0s, dt, t_max, sysp, atm, aero, law, limits, facs, heat_k, nose):
     for i in prange(n):
         fac = (facs[0, i], facs[1, i], facs[2, i])
         g, q, hf, te, y, code, _, _, _ = _fly_one(
-            y0s[:, i].copy(), dt, t_max, dt, sysp, atm, aero, law, limits, fac, heat_k, nose, False
+            y0s[:, i].copy(), dt, t_max, dt, d, limits, fac, heat_k, nose, False
         )
         out[0, i], out[1, i], out[2, i], out[3, i] = g, q, hf, te
         out[4:, i] = y
@@ -200,8 +202,8 @@ def table_error(atmosphere, table) -> tuple[float, float]:
 
 
 def compiled_inputs(vehicle, initial, law, planet, atmosphere, stop, dyn, tables=None):
-    """(y0, system pack, atmosphere table, aero table, compiled law, stop limits) of the compiled path;
-    TypeError when the model is not one it handles."""
+    """(y0, the flat pack of :func:`.kernels.pack`, stop limits) of the compiled path; TypeError when
+    the model is not one it handles."""
     if vehicle.propulsion is not None:
         raise TypeError("the compiled path takes unpowered vehicles")
     if stop.user:
@@ -219,19 +221,19 @@ def compiled_inputs(vehicle, initial, law, planet, atmosphere, stop, dyn, tables
         err = max(_table_error(atmosphere, tables))
         if not err <= TABLE_TOLERANCE:
             raise TypeError(f"the atmosphere's table is off by {err:.1e} (> {TABLE_TOLERANCE:.0e})")
-    return dyn.initial(initial, vehicle.mass), sysp, tables, aero, claw, limits
+    return dyn.initial(initial, vehicle.mass), pack(sysp, tables, aero, claw), limits
 
 
 def compiled_batch(vehicle, initial, law, y0s, factors, planet, atmosphere, stop, step, dyn, heating):
     """Peaks, end times, end states and stop codes of a batch on the compiled path, or None when the
     model is not one it handles (Sutton–Graves heating or none)."""
     try:
-        _, sysp, atm, aero, claw, limits = compiled_inputs(vehicle, initial, law, planet, atmosphere, stop, dyn)
+        _, d, limits = compiled_inputs(vehicle, initial, law, planet, atmosphere, stop, dyn)
     except TypeError:
         return None
     nose = float(heating.nose_radius) if heating is not None else -1.0
     k = float(getattr(heating, "k", SUTTON_GRAVES_EARTH))
-    out = _batch(y0s, step, stop.time_max, sysp, atm, aero, claw, limits, np.stack(factors), k, nose)
+    out = _batch(y0s, step, stop.time_max, d, limits, np.stack(factors), k, nose)
     peak_h = out[2] if heating is not None else np.full(y0s.shape[1], np.nan)
     return out[0], out[1], peak_h, out[3], out[4:10], out[10].astype(np.int64)
 
@@ -251,21 +253,17 @@ def compiled_simulate(
     """:func:`.simulate` on the compiled path; ``options``: a :class:`.simulate.SimulationOptions`
     (method DOP853 or RK4, rtol, atol, step, output_step). TypeError when the inputs are not ones it
     handles. The derived quantities are evaluated with ``atmosphere`` itself."""
-    y0, sysp, atm, aero, claw, limits = compiled_inputs(
-        vehicle, initial, law, planet, atmosphere, stop, dyn, tables
-    )
+    y0, d, limits = compiled_inputs(vehicle, initial, law, planet, atmosphere, stop, dyn, tables)
     fac = (1.0, 1.0, 1.0)
     if options.method == "DOP853":
         ts, ys, ctl, code, _ = adaptive.fly(
-            y0, stop.time_max, options.output_step, options.rtol, options.atol, sysp, atm, aero, fac,
-            claw, limits, _tableau(),
+            y0, stop.time_max, options.output_step, options.rtol, options.atol, d, fac, limits, _tableau(),
         )  # fmt: skip
         if code < 0:
             raise RuntimeError("integration failed: the step size became too small")
     else:
         *_, code, ts, ys, ctl = _fly_one(
-            y0, options.step, stop.time_max, options.output_step, sysp, atm, aero, claw, limits, fac,
-            0.0, -1.0, True,
+            y0, options.step, stop.time_max, options.output_step, d, limits, fac, 0.0, -1.0, True,
         )  # fmt: skip
     system = FlightSystem(dyn, vehicle, atmosphere)
     controls = Controls(ctl[0].copy(), ctl[1].copy(), np.zeros(ts.size))

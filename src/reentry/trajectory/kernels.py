@@ -8,12 +8,13 @@ capture latch and lateral logic); tests check each copy against its definition o
 (tests/trajectory/test_dynamics.py, tests/guidance/test_compiled_laws.py). This layer knows no law
 class: a law gives its :class:`CompiledLaw` through a ``compiled_law()`` method.
 
-Packs passed to the kernels (plain arrays and tuples, so one compiled signature serves every case):
-
-- ``sysp``: float array (mu, planet radius, J2, Ω, reference area, C_S, planar flag), :func:`system_pack`;
-- ``atm``: (h0 [m], dh [m], ln ρ table, speed-of-sound table) on a uniform altitude grid;
-- ``aero``: (Mach axis, α axis [rad], C_L table, C_D table), bilinear, clamped at the edges;
-- ``fac``: (density, lift, drag) multipliers (Monte Carlo dispersions; 1 for a nominal flight).
+The kernels take one flat float array ``d`` (:func:`pack`: planet and vehicle constants, the
+tabulated atmosphere, the aerodynamic tables and the law, at offsets its header holds), a work array
+``w`` (the law state frozen over a step and the new one, :func:`law_state`) and ``fac``, the (density,
+lift, drag) multipliers (Monte Carlo dispersions; 1 for a nominal flight). Parts: ``sysp``
+(:func:`system_pack`: μ, planet radius, J2, Ω, reference area, C_S, planar flag); the atmosphere
+(h0 [m], dh [m], ln ρ, a on a uniform altitude grid); the aerodynamics (Mach axis, α axis [rad],
+C_L, C_D tables, bilinear, clamped at the edges).
 """
 
 from __future__ import annotations
@@ -55,42 +56,68 @@ class CompiledLaw(NamedTuple):
     state0: FloatArray
 
 
-@njit(cache=True, inline="always")
-def interp1(x, xs, ys):
-    """np.interp: piecewise linear, held beyond the ends"""
-    n = xs.size
-    if x <= xs[0]:
-        return ys[0]
-    if x >= xs[n - 1]:
-        return ys[n - 1]
-    i = np.searchsorted(xs, x, side="right") - 1
-    return ys[i] + (x - xs[i]) * ((ys[i + 1] - ys[i]) / (xs[i + 1] - xs[i]))
+# Layout of the flat pack ``D`` (one float array, so a hot call carries one array, not dozens: numba
+# reference-counts every array it passes): the system block, then the tables at the offsets it holds.
+MU, RADIUS, J2, OMEGA, S_REF, CS, PLANAR = range(7)
+ATM_H0, ATM_DH, ATM_N, ATM_LOG_RHO, ATM_SOUND = range(7, 12)
+AERO_NM, AERO_NA, AERO_AT, LAW_AT = range(12, 16)
+HEADER = 16
+# law block, from D[LAW_AT]: kind, variable, points, reference rows, gains (13), normal (3), state0 (3),
+# law-aero sizes, then points, α, σ, reference speed, drag, slope, law-aero Mach, α, C_L, C_D
+L_KIND, L_VAR, L_NP, L_NR, L_GAINS, L_NORMAL, L_STATE0, L_NM, L_NA, L_DATA = 0, 1, 2, 3, 4, 17, 20, 23, 24, 25
 
 
 @njit(cache=True, inline="always")
-def bilinear2(x, y, xs, ys, tab_a, tab_b):
-    """two tables on one (x, y) grid, bilinear, clamped at the edges (one index search for both)"""
-    x = min(max(x, xs[0]), xs[-1])
-    y = min(max(y, ys[0]), ys[-1])
-    i = min(max(np.searchsorted(xs, x) - 1, 0), xs.size - 2)
-    j = min(max(np.searchsorted(ys, y) - 1, 0), ys.size - 2)
-    u = (x - xs[i]) / (xs[i + 1] - xs[i])
-    v = (y - ys[j]) / (ys[j + 1] - ys[j])
+def _find(x, d, o, n):
+    """i with d[o+i] <= x < d[o+i+1] (0 <= i <= n-2), x within the axis"""
+    lo, hi = 0, n
+    while lo < hi:
+        mid = (lo + hi) >> 1
+        if d[o + mid] <= x:
+            lo = mid + 1
+        else:
+            hi = mid
+    return min(max(lo - 1, 0), n - 2)
+
+
+@njit(cache=True, inline="always")
+def interp1(x, d, ox, oy, n):
+    """np.interp of the axis d[ox:ox+n] and values d[oy:oy+n]: piecewise linear, held beyond the ends"""
+    if x <= d[ox]:
+        return d[oy]
+    if x >= d[ox + n - 1]:
+        return d[oy + n - 1]
+    i = _find(x, d, ox, n)
+    return d[oy + i] + (x - d[ox + i]) * ((d[oy + i + 1] - d[oy + i]) / (d[ox + i + 1] - d[ox + i]))
+
+
+@njit(cache=True, inline="always")
+def bilinear2(x, y, d, o, nx, ny):
+    """C_L, C_D tables (nx, ny) at d[o + 2nx... ] on the axes d[o:o+nx], d[o+nx:o+nx+ny], bilinear,
+    clamped at the edges"""
+    oy = o + nx
+    x = min(max(x, d[o]), d[o + nx - 1])
+    y = min(max(y, d[oy]), d[oy + ny - 1])
+    i, j = _find(x, d, o, nx), _find(y, d, oy, ny)
+    u = (x - d[o + i]) / (d[o + i + 1] - d[o + i])
+    v = (y - d[oy + j]) / (d[oy + j + 1] - d[oy + j])
     w00, w10, w01, w11 = (1 - u) * (1 - v), u * (1 - v), (1 - u) * v, u * v
-    a = tab_a[i, j] * w00 + tab_a[i + 1, j] * w10 + tab_a[i, j + 1] * w01 + tab_a[i + 1, j + 1] * w11
-    b = tab_b[i, j] * w00 + tab_b[i + 1, j] * w10 + tab_b[i, j + 1] * w01 + tab_b[i + 1, j + 1] * w11
+    ta = oy + ny + i * ny + j
+    tb = ta + nx * ny
+    a = d[ta] * w00 + d[ta + ny] * w10 + d[ta + 1] * w01 + d[ta + ny + 1] * w11
+    b = d[tb] * w00 + d[tb + ny] * w10 + d[tb + 1] * w01 + d[tb + ny + 1] * w11
     return a, b
 
 
 @njit(cache=True, inline="always")
-def air(h, atm):
+def air(h, d):
     """(ρ [kg/m³], a [m/s]) at altitude h [m]: ln ρ and a linear on the uniform table, clamped"""
-    h0, dh, log_rho, sound = atm
-    s = min(max((h - h0) / dh, 0.0), log_rho.size - 1.0)
-    i = min(int(s), log_rho.size - 2)
+    n = int(d[ATM_N])
+    s = min(max((h - d[ATM_H0]) / d[ATM_DH], 0.0), n - 1.0)
+    i = min(int(s), n - 2)
     w = s - i
-    rho = math.exp(log_rho[i] + w * (log_rho[i + 1] - log_rho[i]))
-    return rho, sound[i] + w * (sound[i + 1] - sound[i])
+    lr, sa = int(d[ATM_LOG_RHO]) + i, int(d[ATM_SOUND]) + i
+    return math.exp(d[lr] + w * (d[lr + 1] - d[lr])), d[sa] + w * (d[sa + 1] - d[sa])
 
 
 @njit(cache=True, inline="always")
@@ -143,62 +170,62 @@ def planar_eom(y, lift, drag, mu, radius, out):
 
 
 @njit(cache=True, inline="always")
-def view(y, sysp):
-    """(r, λ, φ, V, γ, ψ, m, h) of a state vector: the spherical view of :mod:`.dynamics`"""
-    rad = sysp[1]
-    if sysp[6] != 0.0:
-        return rad + y[1], y[0] / rad, 0.0, y[2], y[3], 0.5 * math.pi, y[4], y[1]
-    return y[0], y[1], y[2], y[3], y[4], y[5], y[6], y[0] - rad
-
-
-@njit(cache=True, inline="always")
-def air_data(y, sysp, atm, fac):
-    """the view of the state and the (dispersed) density and Mach there"""
-    r, lon, lat, v, gam, psi, m, h = view(y, sysp)
-    rho, a = air(h, atm)
+def air_data(y, d, fac):
+    """(r, λ, φ, V, γ, ψ, m, h) of a state vector (the spherical view of :mod:`.dynamics`) and the
+    (dispersed) density and Mach there"""
+    rad = d[RADIUS]
+    if d[PLANAR] != 0.0:
+        r, lon, lat, v, gam, psi, m, h = rad + y[1], y[0] / rad, 0.0, y[2], y[3], 0.5 * math.pi, y[4], y[1]
+    else:
+        r, lon, lat, v, gam, psi, m, h = y[0], y[1], y[2], y[3], y[4], y[5], y[6], y[0] - rad
+    rho, a = air(h, d)
     return r, lon, lat, v, gam, psi, m, h, rho * fac[0], v / a
 
 
 @njit(cache=True, inline="always")
-def derivative(y, r, lat, v, m, rho, mach, alpha, bank, sysp, aero, fac, out):
+def derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, fac, out):
     """dy/dt of (α, σ) held at a state of known air data, into out; returns the (lift, drag, side)
     specific forces [m/s²] (:meth:`.system.FlightSystem.forces` for table or constant aerodynamics)"""
-    am, aa, cl_t, cd_t = aero
-    qs_m = 0.5 * rho * v * v * sysp[4] / m
-    cl, cd = bilinear2(mach, alpha, am, aa, cl_t, cd_t)
+    qs_m = 0.5 * rho * v * v * d[S_REF] / m
+    cl, cd = bilinear2(mach, alpha, d, int(d[AERO_AT]), int(d[AERO_NM]), int(d[AERO_NA]))
     lift = fac[1] * cl * qs_m
     drag = fac[2] * cd * qs_m
-    side = sysp[5] * qs_m
-    if sysp[6] != 0.0:
-        planar_eom(y, lift, drag, sysp[0], sysp[1], out)
+    side = d[CS] * qs_m
+    if d[PLANAR] != 0.0:
+        planar_eom(y, lift, drag, d[MU], d[RADIUS], out)
     else:
-        g_r, g_n = gravity(r, lat, sysp[0], sysp[1], sysp[2])
-        spherical_eom(y, lift, drag, side, 0.0, 0.0, alpha, bank, g_r, g_n, sysp[3], out)
+        g_r, g_n = gravity(r, lat, d[MU], d[RADIUS], d[J2])
+        spherical_eom(y, lift, drag, side, 0.0, 0.0, alpha, bank, g_r, g_n, d[OMEGA], out)
     return lift, drag, side
 
 
-@njit(cache=True)
-def law_command(law, state, r, lon, lat, v, gam, psi, m, h, rho, mach, new_state):
-    """(α, σ) of the law at a flight state, its law state ``state`` frozen; the new law state goes into
-    ``new_state``. Compiled copy of the laws' ``command`` (Schedule, ConstantAttitude, DragTracking with
+@njit(cache=True, inline="always")
+def law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach):
+    """(α, σ) of the law at a flight state, its law state w[0:3] frozen; the new law state goes into
+    w[3:6]. Compiled copy of the laws' ``command`` (Schedule, ConstantAttitude, DragTracking with
     LateralLogic), checked against them by a test."""
-    x = v if law.variable == 0 else (mach if law.variable == 1 else h)
-    alpha0 = interp1(x, law.points, law.alpha)
-    new_state[0], new_state[1], new_state[2] = state[0], state[1], state[2]
-    if law.kind == SCHEDULE:
-        return alpha0, interp1(x, law.points, law.bank)
-    return _drag_tracking(law, state, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, new_state)
+    o = int(d[LAW_AT])
+    var, n = d[o + L_VAR], int(d[o + L_NP])
+    x = v if var == 0.0 else (mach if var == 1.0 else h)
+    p = o + L_DATA
+    alpha0 = interp1(x, d, p, p + n, n)
+    w[3], w[4], w[5] = w[0], w[1], w[2]
+    if d[o + L_KIND] == SCHEDULE:
+        return alpha0, interp1(x, d, p, p + 2 * n, n)
+    return _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0)
 
 
 @njit(cache=True, inline="always")
-def _drag_tracking(law, state, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, new_state):
+def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0):
     """003 §6(c) drag tracking (reentry.guidance.DragTracking.command), α_ref = alpha0"""
-    k_d, k_h, k_a, scale_h, mu, omega, entry_drag, s_ref = law.gains[:8]
-    am, aa, cl_t, cd_t = law.aero
-    cl, cd = bilinear2(mach, alpha0, am, aa, cl_t, cd_t)
+    g = o + L_GAINS
+    k_d, k_h, k_a, scale_h = d[g], d[g + 1], d[g + 2], d[g + 3]
+    mu, omega, entry_drag, s_ref = d[g + 4], d[g + 5], d[g + 6], d[g + 7]
+    n, nr = int(d[o + L_NP]), int(d[o + L_NR])
+    ref = o + L_DATA + 3 * n
+    cl, cd = bilinear2(mach, alpha0, d, ref + 3 * nr, int(d[o + L_NM]), int(d[o + L_NA]))
     a_d = cd * (0.5 * rho * v * v) * s_ref / m
-    ref = law.reference
-    a_ref, dln = interp1(v, ref[0], ref[1]), interp1(v, ref[0], ref[2])
+    a_ref, dln = interp1(v, d, ref, ref + nr, nr), interp1(v, d, ref, ref + 2 * nr, nr)
     cos_lat = math.cos(lat)
     # reentry.planet.glide_gravity
     g_eff = mu / r**2 - v**2 / r - 2.0 * omega * v * cos_lat * math.sin(psi) - omega**2 * r * cos_lat**2
@@ -210,30 +237,67 @@ def _drag_tracking(law, state, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, n
     ldv_cmd = ldv_ref + k_d * (a_d - a_ref) - k_h * (hdot - hdot_ref)
     alpha = alpha0 + k_a * (a_d - a_ref)
     ratio = min(max(ldv_cmd / (ld if ld > 0 else 1e-9), -1.0), 1.0)
-    tracking = state[0] != 0.0 or (a_d >= entry_drag and hdot >= hdot_ref)
-    new_state[0] = 1.0 if tracking else 0.0
-    bank = math.acos(ratio) if (tracking and v >= ref[0, 0]) else 0.0
-    mode = law.gains[8]
+    tracking = w[0] != 0.0 or (a_d >= entry_drag and hdot >= hdot_ref)
+    w[3] = 1.0 if tracking else 0.0
+    bank = math.acos(ratio) if (tracking and v >= d[ref]) else 0.0
+    mode = d[g + 8]
     if mode == LATERAL_ONE_SIDE:
-        bank *= state[1]
+        bank *= w[1]
     elif mode == LATERAL_DEADBAND:
-        target, band0, v_ref, radius = law.gains[9], law.gains[10], law.gains[11], law.gains[12]
-        n = law.normal
+        nv = o + L_NORMAL
         c = math.cos(lat)
-        dot = c * math.cos(lon) * n[0] + c * math.sin(lon) * n[1] + math.sin(lat) * n[2]
-        err = radius * math.asin(min(max(dot, -1.0), 1.0)) - target
-        band = band0 * v / v_ref
-        side = state[1]
+        dot = c * math.cos(lon) * d[nv] + c * math.sin(lon) * d[nv + 1] + math.sin(lat) * d[nv + 2]
+        err = d[g + 12] * math.asin(min(max(dot, -1.0), 1.0)) - d[g + 9]
+        band = d[g + 10] * v / d[g + 11]
+        side = w[1]
         # bank right (sign +1) decreases crossrange; reverse when the error grows past the band
         if err > band and side < 0:
             side = 1.0
-            new_state[2] = state[2] + 1.0
+            w[5] = w[2] + 1.0
         elif err < -band and side > 0:
             side = -1.0
-            new_state[2] = state[2] + 1.0
-        new_state[1] = side
+            w[5] = w[2] + 1.0
+        w[4] = side
         bank *= side
     return alpha, bank
+
+
+@njit(cache=True)
+def command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach):
+    """:func:`law_command` callable from Python (tests)"""
+    return law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach)
+
+
+def pack(sysp, atm, aero, law: CompiledLaw) -> FloatArray:
+    """The flat pack ``D`` of a system block (:func:`system_pack`), atmosphere table, aero tables and
+    compiled law."""
+    h0, dh, log_rho, sound = atm
+    am, aa, cl, cd = aero
+    lm, la, lcl, lcd = law.aero
+    n_atm = log_rho.size
+    head = np.zeros(HEADER)
+    head[:7] = sysp
+    o_atm = HEADER
+    o_aero = o_atm + 2 * n_atm
+    o_law = o_aero + am.size + aa.size + 2 * cl.size
+    head[ATM_H0:LAW_AT + 1] = (h0, dh, n_atm, o_atm, o_atm + n_atm, am.size, aa.size, o_aero, o_law)
+    lh = np.zeros(L_DATA)
+    lh[:4] = (law.kind, law.variable, law.points.size, law.reference.shape[1])
+    lh[L_GAINS:L_NORMAL], lh[L_NORMAL:L_STATE0], lh[L_STATE0:L_NM] = law.gains, law.normal, law.state0
+    lh[L_NM], lh[L_NA] = lm.size, la.size
+    parts = [head, log_rho, sound, am, aa, cl.ravel(), cd.ravel(), lh, law.points, law.alpha, law.bank]
+    parts += [law.reference.ravel(), lm, la, lcl.ravel(), lcd.ravel()]
+    return np.ascontiguousarray(np.concatenate([np.asarray(x, float).ravel() for x in parts]))
+
+
+@njit(cache=True)
+def law_state(d):
+    """The work array of a flight: initial law state (3) and room for the new one (3)."""
+    o = int(d[LAW_AT]) + L_STATE0
+    w = np.empty(6)
+    for i in range(3):
+        w[i] = w[3 + i] = d[o + i]
+    return w
 
 
 def aero_pack(aero) -> tuple:
