@@ -51,3 +51,39 @@ def test_union_refuses_open_parts_and_no_parts():
         union([])
     with pytest.raises(MeshError, match="closed"):
         union([body.subset(body.centroids[:, 0] > 0.1)])
+
+
+def test_assembly_of_all_groups_is_the_family_mesh_and_partial_meshes_drop_groups():
+    from reentry.geometry import get_family
+
+    fam = get_family("starship")
+    values = {"n_theta": 32, "fin_resolution": 6, "front_fin_deg": -20.0}
+    full = fam.build(values)
+    again = fam.partial(values, ("front_fins", "rear_fins"))
+    np.testing.assert_array_equal(full.vertices, again.vertices)
+    np.testing.assert_array_equal(full.panels, again.panels)
+    body = fam.partial(values, ())
+    assert body.is_closed and not any(
+        t.startswith("fin_front") or t.startswith("fin_rear") for t in body.tag_names
+    )
+    assert "fin_dorsal" in body.tag_names
+    front = fam.partial(values, ("front_fins",))
+    assert {"fin_front_right", "fin_front_left"} <= set(front.tag_names)
+
+
+def test_panel_difference_and_changed_region_of_a_fin_on_a_body():
+    from reentry.geometry import get_family
+    from reentry.geometry.components import changed_region, panel_difference
+
+    fam = get_family("starship")
+    values = {"n_theta": 32, "fin_resolution": 6}
+    body = fam.partial(values, ())
+    rear = fam.partial(values, ("rear_fins",))
+    added, removed = panel_difference(rear, body)
+    assert added.any() and removed.any() and not added.all() and not removed.all()
+    box = changed_region(rear.subset(added), body.subset(removed))
+    # the rear fins' root region only: aft of their leading edge, away from the nose and the front fins
+    assert box[0, 0] > 0.6 * body.bounding_box[1, 0]
+    same = panel_difference(body, body)
+    assert not same[0].any() and not same[1].any()
+    assert np.all(np.isnan(changed_region(None, None)))

@@ -53,18 +53,28 @@ def _closed_form_sums(d0, d1, d2, normals, basis, start, end):
 
 
 @njit(cache=True)
-def _tabulated_sums(d0, d1, d2, normals, basis, start, end, table, m0, m1, step, last, acc):
-    """acc[:, m] = Σ C_p,m · basis over panels ``start:end`` for the Mach columns m0:m1 of ``table``
-    (n_grid, n_mach), C_p read off the δ grid as ``panel_cp`` does. One arcsin per panel serves every
-    Mach number; the inner loop over Mach numbers reads contiguous table columns."""
+def _grid_positions(d0, d1, d2, normals, start, end, step, last, index, weight):
+    """Index and weight of each panel's impact angle on the δ grid (as ``panel_cp``), into scratch
+    (a loop of its own: the arcsin call would keep the accumulation loop from staying in registers)."""
     half_pi = 0.5 * math.pi
-    acc[:, m0:m1] = 0.0
     for p in range(start, end):
         x = -(d0 * normals[0, p] + d1 * normals[1, p] + d2 * normals[2, p])  # sin δ
         x = min(max(x, -1.0), 1.0)
         s = (math.asin(x) + half_pi) / step
         i = min(int(s), last)
-        f = s - i
+        index[p - start] = i
+        weight[p - start] = s - i
+
+
+@njit(cache=True)
+def _tabulated_sums(basis, start, end, table, m0, m1, index, weight, acc):
+    """acc[:, m] = Σ C_p,m · basis over panels ``start:end`` for the Mach columns m0:m1 of ``table``
+    (n_grid, n_mach), C_p read off the δ grid at the scratch positions. One arcsin per panel serves every
+    Mach number; the inner loop over Mach numbers reads contiguous table columns."""
+    acc[:, m0:m1] = 0.0
+    for p in range(start, end):
+        i = index[p - start]
+        f = weight[p - start]
         g = 1.0 - f
         b0, b1, b2, b3, b4, b5 = basis[0, p], basis[1, p], basis[2, p], basis[3, p], basis[4, p], basis[5, p]
         lo = table[i]
@@ -93,6 +103,11 @@ def fused_sums(
     """
     acc = np.zeros((6, tables.shape[2]))
     last = tables.shape[1] - 2
+    n_scratch = 1
+    for g in range(groups.shape[0]):
+        n_scratch = max(n_scratch, groups[g, 1] - groups[g, 0])
+    index = np.empty(n_scratch, np.intp)
+    weight = np.empty(n_scratch)
     for b in range(directions.shape[0]):
         d0, d1, d2 = directions[b, 0], directions[b, 1], directions[b, 2]
         k0, k1 = block_start[b], block_start[b + 1]
@@ -109,7 +124,8 @@ def fused_sums(
                     for j in range(6):
                         out[c, j] -= scales[g, 0, m] * w[j] + scales[g, 1, m] * lee[j]
                 continue
-            _tabulated_sums(d0, d1, d2, normals, basis, start, end, tables[slot], m0, m1, step, last, acc)
+            _grid_positions(d0, d1, d2, normals, start, end, step, last, index, weight)
+            _tabulated_sums(basis, start, end, tables[slot], m0, m1, index, weight, acc)
             for k in range(k0, k1):
                 c, m = cond_index[k], cond_mach[k]
                 for j in range(6):
