@@ -106,8 +106,34 @@ def test_profile_job_writes_outputs(tmp_path, capsys):
         "vehicle.png",
     ):
         assert (tmp_path / name).stat().st_size > 0
-    header = (tmp_path / "atmosphere_profile.csv").read_text().splitlines()[0]
-    assert "n_O_m3" in header
+    _check_profile_csvs(tmp_path)
+
+
+def _check_profile_csvs(out: Path) -> None:
+    """The contents of the profile job's tables, not only their presence: the atmosphere profile at
+    US76 Table I points (0, 20, 86, 1000 km), species densities only above 86 km (the model's
+    diffusive range), density falling with altitude; the aerodynamic tables of the demo's symmetric
+    vehicle with no side force or rolling/yawing moment at zero sideslip and L/D = C_L / C_D."""
+    import numpy as np
+
+    atm = np.genfromtxt(out / "atmosphere_profile.csv", delimiter=",", names=True)
+    assert "n_O_m3" in atm.dtype.names and atm.size > 1000
+    h = atm["altitude_m"]
+    assert np.all(np.diff(h) > 0) and np.all(np.diff(atm["density_kg_m3"]) < 0)
+    table_i = {0.0: (288.150, 1.2250), 20e3: (216.650, 8.8910e-2), 86e3: (186.87, 6.958e-6)}
+    table_i[1000e3] = (1000.0, 3.561e-15)
+    for z, (t, rho) in table_i.items():
+        i = int(np.argmin(np.abs(h - z)))
+        assert h[i] == pytest.approx(z, abs=1.0)
+        assert atm["temperature_K"][i] == pytest.approx(t, rel=1e-2)
+        assert atm["density_kg_m3"][i] == pytest.approx(rho, rel=1e-2)
+    assert np.all(np.isnan(atm["n_O_m3"][h < 85e3])) and np.all(atm["n_O_m3"][h > 87e3] > 0)
+    for name in ("aero_all_mach.csv", "aero_entry.csv"):
+        aero = np.genfromtxt(out / name, delimiter=",", names=True)
+        assert aero.size > 5 and np.all(np.isfinite(aero["CL"])) and np.all(aero["CD"] > 0)
+        for side in ("CS", "CY", "Cl", "Cn"):
+            assert np.abs(aero[side]).max() < 1e-6
+        assert np.allclose(aero["L_over_D"], aero["CL"] / aero["CD"], rtol=1e-4)
 
 
 def test_console_script_exit_status(tmp_path):
