@@ -91,7 +91,16 @@ def test_atmosphere_from_case(tmp_path, capsys):
 
 
 def test_profile_job_writes_outputs(tmp_path, capsys):
-    assert main(["profile", str(ROOT / "examples/cases/demo.toml"), "--out", str(tmp_path), "--json"]) == 0
+    """The demo's profile job (``make demo``) on the demo case with 0.3 m panels instead of the glider's
+    default 0.12 m (1,116 panels, not 7,176: the subsonic Göthert solves were four fifths of the
+    test's time); every output and its contents are checked, the full-size run is ``make demo``."""
+    text = (ROOT / "examples/cases/demo.toml").read_text()
+    assert "[vehicle.aero]" in text and "[vehicle.parameters]" not in text
+    case = tmp_path / "demo.toml"
+    case.write_text(
+        text.replace("[vehicle.aero]", "[vehicle.parameters]\npanel_size_m = 0.3\n\n[vehicle.aero]")
+    )
+    assert main(["profile", str(case), "--out", str(tmp_path), "--json"]) == 0
     summary = json.loads(capsys.readouterr().out)
     e = summary["entry_conditions"]
     # q = rho V^2 / 2 at 120 km (US76 Table I density 2.222e-8) and 7835 m/s
