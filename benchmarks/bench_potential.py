@@ -90,5 +90,20 @@ def main() -> None:
     )
 
 
+def shipped_vehicles() -> None:
+    """Every default vehicle file at Mach 0.5, α 5° as ``reentry aero VEHICLE --mach 0.5 --alpha 5`` runs
+    it (target < 10 s each; the lean baseline before solve_panels: refused above 12,000 panels, dense
+    double-precision LU per Göthert node)."""
+    import glob
+
+    from reentry.cli.main import main as cli
+
+    for path in sorted(glob.glob("examples/vehicles/*.toml")):
+        t0 = time.perf_counter()
+        cli(["aero", path, "--mach", "0.5", "--alpha", "5", "--json"])
+        print(f"  {path}: {time.perf_counter() - t0:.1f} s   (target < 10 s)")
+
+
 if __name__ == "__main__":
     main()
+    shipped_vehicles()
