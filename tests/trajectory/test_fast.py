@@ -8,6 +8,7 @@ import pytest
 from reentry.guidance import ConstantAttitude, DragTracking, Schedule
 from reentry.trajectory import (
     ConstantAero,
+    Controls,
     EntryState,
     SimulationOptions,
     StopConditions,
@@ -50,7 +51,9 @@ def test_compiled_path_constant_attitude_and_refusals():
     tr = fast_simulate(veh, INIT, ConstantAttitude(0.7, 0.0), stop=StopConditions(altitude_min=40e3))
     assert tr.stop_reason == "altitude floor" and tr.altitude[-1] == pytest.approx(40e3, abs=1.0)
     with pytest.raises(TypeError, match="guidance"):
-        fast_simulate(veh, INIT, DragTracking(veh, np.array([1.0, 2.0]), np.array([1.0, 1.0]), LAW))
+        fast_simulate(veh, INIT, lambda s: Controls(0.5))
+    with pytest.raises(TypeError, match="schedule or constant"):
+        fast_simulate(veh, INIT, DragTracking(veh, np.array([1.0, 2.0]), np.array([1.0, 1.0]), lambda s: LAW(s)))
 
 
 def test_compiled_monte_carlo_equals_the_numpy_lockstep():

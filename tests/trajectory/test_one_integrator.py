@@ -65,7 +65,7 @@ def _rel(a, b):
 def test_monte_carlo_without_dispersions_is_the_simulation(name):
     law = LAWS[name]
     opt = SimulationOptions(method="RK4", step=STEP, output_step=STEP, gravity="j2")
-    tr = simulate(VEH, INIT, law, stop=STOP, options=opt)
+    tr = simulate(VEH, INIT, law, stop=STOP, options=opt, compiled=False)
     mc = monte_carlo(VEH, INIT, law, 3, Dispersions(), stop=STOP, step=STEP, gravity="j2", compiled=False)
     assert mc.stop_reason == [tr.stop_reason] * 3
     for got, ref in (
@@ -85,7 +85,7 @@ def test_monte_carlo_without_dispersions_is_the_simulation(name):
 def test_batch_of_one_is_the_single_simulation():
     law = LAWS["drag_tracking"]
     opt = SimulationOptions(method="RK4", step=0.5, output_step=0.5)
-    tr = simulate(VEH, INIT, law, stop=STOP, options=opt)
+    tr = simulate(VEH, INIT, law, stop=STOP, options=opt, compiled=False)
     one = monte_carlo(VEH, INIT, law, 1, Dispersions(), stop=STOP, step=0.5, compiled=False)
     assert one.stop_reason == [tr.stop_reason]
     assert _rel(one.downrange, [tr.downrange[-1]]) < 1e-9
@@ -107,7 +107,7 @@ def test_reflying_the_recorded_controls_reproduces_the_trajectory():
     replays them by time flies the same trajectory (to round-off)."""
     law = LAWS["drag_tracking"]
     opt = SimulationOptions(method="RK4", step=STEP, output_step=STEP)
-    tr = simulate(VEH, INIT, law, stop=STOP, options=opt)
+    tr = simulate(VEH, INIT, law, stop=STOP, options=opt, compiled=False)
 
     def replay(s):
         i = np.searchsorted(tr.time, s.time - 1e-9)

@@ -117,9 +117,9 @@ def _fly_one(y0, dt, t_max, out_step, d, limits, fac, heat_k, nose, record):
         g_new = _stops(y_new, d, fac, limits)
         for j in range(4):
             if _crossed(g_old[j], g_new[j]):
-                w = _crossing_weight(g_old[j], g_new[j])
-                y = y + w * (y_new - y)
-                t, code = t + w * h, j + 1
+                frac = _crossing_weight(g_old[j], g_new[j])
+                y = y + frac * (y_new - y)
+                t, code = t + frac * h, j + 1
                 break
         if code:
             break

@@ -115,9 +115,9 @@ def air(h, d):
     n = int(d[ATM_N])
     s = min(max((h - d[ATM_H0]) / d[ATM_DH], 0.0), n - 1.0)
     i = min(int(s), n - 2)
-    w = s - i
+    frac = s - i
     lr, sa = int(d[ATM_LOG_RHO]) + i, int(d[ATM_SOUND]) + i
-    return math.exp(d[lr] + w * (d[lr + 1] - d[lr])), d[sa] + w * (d[sa + 1] - d[sa])
+    return math.exp(d[lr] + frac * (d[lr + 1] - d[lr])), d[sa] + frac * (d[sa + 1] - d[sa])
 
 
 @njit(cache=True, inline="always")
