@@ -13,6 +13,7 @@ from reentry.aero.lowspeed import body_form_factor, friction_increments, turbule
 from reentry.aero.potential import PotentialOptions, PotentialSolver
 from reentry.aero.regimes import MultiRegimeModel, RegimeBand, RegimeOptions
 from reentry.cli.main import main
+from reentry.errors import InputError
 from reentry.geometry.mesh import MeshError
 from reentry.geometry.primitives import sphere, wing
 
@@ -93,8 +94,9 @@ def test_low_speed_friction_closed_forms_and_direction():
 
 
 def test_panel_method_refuses_open_and_degenerate_meshes_and_coarsens_large_ones():
-    """No panel limit: a mesh above ``solve_panels`` is solved on a coarsened copy (closed, same tags),
-    and per-panel results are carried back to the mesh given."""
+    """A mesh above ``solve_panels`` (opt-in) is solved on a coarsened copy (closed, same tags), and
+    per-panel results are carried back to the mesh given; without it a mesh above the dense limit is
+    refused with a one-line error naming the way out."""
     m = sphere(1.0, 16)
     with pytest.raises(MeshError, match="closed mesh"):
         PotentialSolver(m.subset(np.arange(m.n_panels) > 3))
@@ -107,6 +109,9 @@ def test_panel_method_refuses_open_and_degenerate_meshes_and_coarsens_large_ones
     assert cp.max() == pytest.approx(1.0, abs=0.1) and cp.min() == pytest.approx(-1.25, abs=0.15)
     with pytest.raises(ValueError, match="solve_panels"):
         PotentialOptions(solve_panels=10)
+    big = sphere(1.0, 160)  # 12,800 panels, above the dense limit
+    with pytest.raises(InputError, match=r"too large.*solve_panels"):
+        PotentialSolver(big)
     with pytest.raises(ValueError, match="compressibility"):
         PotentialOptions(compressibility="goethe")
 

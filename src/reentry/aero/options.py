@@ -10,7 +10,8 @@ from dataclasses import dataclass, field, replace
 from reentry.aero.names import BAND_REGIMES, COMPRESSIBILITY, INDUCED_DRAG, REGIMES
 from reentry.errors import InputError
 
-SOLVE_PANELS = 8_000  # panels the dense solve takes; finer meshes are solved on a coarsened copy
+#: the most panels the dense panel method takes on the mesh itself (a 12,000² matrix is 1.15 GB)
+MAX_DENSE_PANELS = 12_000
 GOTHERT_BETA_NODES = (1.0, 0.8, 0.6, 0.4)  # β = √(1 − M²) of the solved bodies: Mach 0, 0.6, 0.8, 0.917
 GOTHERT_MACH_LIMIT = math.sqrt(1.0 - min(GOTHERT_BETA_NODES) ** 2)
 BLEND_STEP = 0.005  # Mach step of the central differences at the blend boundaries
@@ -29,7 +30,8 @@ class PotentialOptions:
     over-predicts lift); far_field: distance in panel diameters beyond
     which point-singularity approximations are used; solve_panels: a mesh with more panels is solved on
     a coarsened copy of about this many (the dense matrix grows as its square, its factorization as its
-    cube; 0: always the mesh as given);
+    cube; 0, the default: the mesh as given, refused above MAX_DENSE_PANELS — the coarsened solve is an
+    opt-in, its coefficients differ by several percent and it fails on the Starship union);
     max_aspect_ratio: panels with (longest edge)² / area above it are slivers whose μ is the mean of
     their neighbours' instead of a collocation equation of their own.
     """
@@ -41,7 +43,7 @@ class PotentialOptions:
     wake_length: float = 30.0
     base_tags: tuple[str, ...] = ()
     far_field: float = 6.0
-    solve_panels: int = SOLVE_PANELS
+    solve_panels: int = 0
     max_aspect_ratio: float = 200.0
 
     def __post_init__(self) -> None:

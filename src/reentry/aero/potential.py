@@ -38,7 +38,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reentry.aero.coefficients import AeroCoefficients, FlightConditions, body_axes
-from reentry.aero.options import GOTHERT_BETA_NODES, PotentialOptions
+from reentry.aero.options import GOTHERT_BETA_NODES, MAX_DENSE_PANELS, PotentialOptions
 from reentry.aero.panel_kernels import (
     _flat_panels,
     _gradient_operator,
@@ -188,9 +188,21 @@ def _wake_panels(mesh: Mesh, te: TrailingEdges, length: float):
 
 def solve_mesh(mesh: Mesh, options: PotentialOptions) -> Mesh:
     """The mesh the panel method solves: ``mesh`` itself, or above ``options.solve_panels`` panels its
-    coarsened copy (the same surface, tags and reference quantities; 0: never coarsen)."""
+    coarsened copy (the same surface, tags and reference quantities; 0, the default: never coarsen, and
+    refuse a mesh above :data:`MAX_DENSE_PANELS`)."""
     target = options.solve_panels
-    return coarsened(mesh, target) if target and mesh.n_panels > target else mesh
+    if target and mesh.n_panels > target:
+        return coarsened(mesh, target)
+    if mesh.n_panels > MAX_DENSE_PANELS:
+        # the coarsened solve is opt-in: measured, it moves the glider's C_L by 3-10 % and gives wrong
+        # coefficients on the Starship union, so it is never chosen silently
+        raise InputError(
+            "panel_size_m",
+            f"the panel method's dense matrix for {mesh.n_panels} panels is too large (limit "
+            f"{MAX_DENSE_PANELS}); use a coarser mesh, or set solve_panels to solve on a coarsened copy "
+            "(experimental: coefficients change by several percent)",
+        )
+    return mesh
 
 
 def _collocation_system(mesh: Mesh, edges: TrailingEdges, flat, options: PotentialOptions):
