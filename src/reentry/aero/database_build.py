@@ -175,7 +175,7 @@ def _progress(enabled: bool, per_item: int):
     class Rate(ProgressColumn):
         def render(self, task) -> Text:
             speed = task.finished_speed or task.speed
-            return Text("" if speed is None else f"{speed * per_item:,.0f} evaluations/s")
+            return Text("" if speed is None else f"{speed * per_item:,.0f} eval/s")
 
     return Progress(
         TextColumn("{task.description}"),
@@ -237,7 +237,7 @@ def evaluate_combos(
     """Coefficients of every control combination, each meshed and evaluated whole, in order."""
     n = int(np.prod(job.grid.flight_shape))
     return run_checkpointed(
-        _run_combo, job, combos, workers, ckpt, "combo", progress, n, "aerodynamic database"
+        _run_combo, job, combos, workers, ckpt, "combo", progress, n, "aerodb combinations"
     )
 
 
@@ -335,7 +335,7 @@ def additive_results(
     job = _PartJob(builder, grid, model, reference, static, base)
     fixed = run_checkpointed(_run_part, job, [(None, {})], 1, ckpt, "fixed", False, n_flight, "fixed")[0]
     keys = [(g, s) for g in varied for s in settings[g]]
-    label = f"aerodynamic database: {len(keys)} part settings for {len(grid.combos())} combinations"
+    label = "aerodb fin parts"
     parts = run_checkpointed(_run_part, job, keys, workers, ckpt, "part", progress, n_flight, label)
     by_group: dict[str, list[dict[str, FloatArray]]] = {g: [] for g in varied}
     for (g, _), res in zip(keys, parts, strict=True):
