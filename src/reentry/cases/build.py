@@ -36,8 +36,10 @@ from reentry.corridor.setup import CorridorLimits
 from reentry.errors import InputError
 from reentry.geometry.families import ReferenceOverride, get_family
 from reentry.geometry.mesh import Reference
+from reentry.mass import get_mass_model
 from reentry.mdo import AeroOptions, EvaluationOptions, GuidanceDesign, Mission, VehicleDesign
 from reentry.mdo.chain import LandingOptions
+from reentry.mdo.evaluate import MassOptions
 from reentry.mdo.optimize import OptimizerSettings
 from reentry.mdo.study import Constraint, DesignVariable, Objective, Study
 from reentry.planet import EARTH, Planet
@@ -288,7 +290,13 @@ def evaluation_options(
         la = case.landing
         land = LandingOptions(la.mach, deg2rad(la.alpha_deg), la.density_kg_m3)
     tps_opts = tps_options(case.thermal, source) if tps else None
-    return EvaluationOptions(aero, tps_opts, corridor_limits(case.thermal, source), corridor, land)
+    mass = None
+    if case.mass is not None:
+        m = case.mass
+        with case_key(source, "mass"):
+            model = m.model if m.model == "family" else get_mass_model(m.model).name
+            mass = MassOptions(model, dict(m.inputs), m.passes, m.tolerance)
+    return EvaluationOptions(aero, tps_opts, corridor_limits(case.thermal, source), corridor, land, mass)
 
 
 #: mission-table names of guidance parameters a study may vary, and their GuidanceDesign fields

@@ -571,6 +571,19 @@ class LandingSpec(_Model):
     density_kg_m3: float = Field(1.225, gt=0.0, le=2.0, description="air density at touchdown [kg/m^3]")
 
 
+class MassSpec(_Model):
+    """``[mass]``: estimate the vehicle's mass with a mass model (component relations with their sources)
+    instead of taking ``[vehicle] mass_kg``; the flight is flown at the model's gross mass, closed over at
+    most ``passes`` flights."""
+
+    model: str = Field("family", min_length=1, description="mass model name, or 'family' (the vehicle's)")
+    inputs: dict[str, float] = Field(default_factory=dict, description="model inputs (see its documentation)")
+    passes: int = Field(2, ge=1, le=10, description="flights the mass closure may take, 1..10")
+    tolerance: float = Field(
+        0.01, gt=0.0, lt=1.0, description="closure tolerance on the gross mass (fraction)"
+    )
+
+
 class CaseFile(_Model):
     """A whole case file."""
 
@@ -582,5 +595,6 @@ class CaseFile(_Model):
     grid: GridSpec | None = None
     thermal: ThermalSpec | None = None
     landing: LandingSpec | None = None
+    mass: MassSpec | None = None
     atmosphere: AtmosphereSpec = AtmosphereSpec()
     planet: PlanetSpec = PlanetSpec()

@@ -4,6 +4,7 @@ that optimizers, parallel workers and the seed studies call."""
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
@@ -13,7 +14,7 @@ from reentry.errors import ParameterError
 from reentry.geometry.families import ReferenceOverride, get_family
 from reentry.geometry.mesh import Reference
 from reentry.geometry.vehicle import Vehicle, table_vehicle, vehicle_from_mesh
-from reentry.mass import MassBreakdown, MassItem
+from reentry.mass import MassBreakdown, MassItem, vehicle_mass
 from reentry.mdo.chain import (
     AeroOptions,
     Landing,
@@ -61,6 +62,26 @@ class VehicleDesign:
 
 
 @dataclass(frozen=True)
+class MassOptions:
+    """The mass model of the chain: ``model`` (a registered name; ``"family"``: the one of the vehicle's
+    family), its ``inputs`` (plain numbers, see the model's inputs), and how many flights the closure may
+    take (``passes``: fly at a mass, size the TPS, estimate the gross mass, fly again while it moves by
+    more than ``tolerance``)."""
+
+    model: str = "family"
+    inputs: Mapping[str, float] = field(default_factory=dict)
+    passes: int = 2
+    tolerance: float = 0.01
+
+    def __post_init__(self) -> None:
+        if not 1 <= self.passes <= 10 or not 0.0 < self.tolerance < 1.0:
+            raise ParameterError(
+                "mass", f"passes must be 1..10 and tolerance in (0, 1), got {self.passes}, {self.tolerance}"
+            )
+        object.__setattr__(self, "inputs", dict(self.inputs))
+
+
+@dataclass(frozen=True)
 class EvaluationOptions:
     """The analyses' settings: flight-table aerodynamics, TPS design (``None``: no heating/TPS), corridor
     limits (for a drag-tracking reference and the corridor output) and the landing check (``None``: none)."""
@@ -70,6 +91,7 @@ class EvaluationOptions:
     corridor: CorridorLimits | None = None
     corridor_output: bool = False
     landing: LandingOptions | None = None
+    mass: MassOptions | None = None
 
 
 @dataclass(frozen=True)
@@ -114,7 +136,8 @@ def evaluate(
     design: VehicleDesign, mission: Mission, options: EvaluationOptions, vehicle: Vehicle | None = None
 ) -> Evaluation:
     """Fly and size one design (see the module docstring). ``vehicle``: the design's vehicle when the
-    caller has already built it (it is built here otherwise)."""
+    caller has already built it (it is built here otherwise). With a mass model the flight mass is the
+    model's gross estimate (its own TPS estimate first, then the sized TPS), closed over the flights."""
     vehicle = vehicle if vehicle is not None else build_vehicle(design)
     if design.aero_table is not None:
         aero = design.aero_table
@@ -122,17 +145,19 @@ def evaluate(
         if options.aero is None:
             raise ParameterError("aero", "evaluating a vehicle with a mesh needs the aerodynamic options")
         aero = flight_aero(vehicle, options.aero)
-    fi = flight_inputs(vehicle, aero, mission, options.corridor)
-    tr = simulate(
-        fi.model, fi.initial, fi.guidance, fi.planet, fi.atmosphere, fi.stop, fi.options, fi.heating
-    )
-    heating = tps = None
-    if options.tps is not None:
-        if vehicle.mesh is None:
-            raise ParameterError("thermal", f"TPS design needs the vehicle's mesh; {vehicle.name!r} has none")
-        heating = vehicle_heating(vehicle, tr, options.tps)
-        tps = design_tps(vehicle.mesh, heating, options.tps)
-    mass, over = mass_breakdown(vehicle.require_mass(), tps)
+    mo = options.mass
+    if mo is not None:
+        vehicle = dataclasses.replace(vehicle, mass=_model_mass(vehicle, mo, ()).total)
+    for _ in range(mo.passes if mo is not None else 1):
+        fi, tr, heating, tps = _fly_and_heat(vehicle, aero, mission, options)
+        if mo is None:
+            mass, over = mass_breakdown(vehicle.require_mass(), tps)
+            break
+        mass, over = _model_mass(vehicle, mo, tps.mass_items() if tps is not None else ()), False
+        moved = abs(mass.total - vehicle.mass) / vehicle.mass
+        vehicle = dataclasses.replace(vehicle, mass=mass.total)
+        if moved <= mo.tolerance:
+            break
     corridor = corridor_of(fi.model, vehicle, mission, options.corridor) if options.corridor_output else None
     land = None
     if options.landing is not None:
@@ -145,6 +170,26 @@ def evaluate(
     elif over:
         failure = f"the TPS ({tps.mass:.0f} kg) is heavier than the entry mass ({vehicle.mass:.0f} kg)"
     return Evaluation(vehicle, aero, tr, heating, tps, mass, corridor, failure, land)
+
+
+def _model_mass(vehicle: Vehicle, options: MassOptions, tps_items) -> MassBreakdown:
+    model = None if options.model == "family" else options.model
+    return vehicle_mass(vehicle, model, tps_items, **options.inputs)
+
+
+def _fly_and_heat(vehicle: Vehicle, aero, mission: Mission, options: EvaluationOptions):
+    """One flight at the vehicle's mass and, with TPS options, its panel heating and TPS design."""
+    fi = flight_inputs(vehicle, aero, mission, options.corridor)
+    tr = simulate(
+        fi.model, fi.initial, fi.guidance, fi.planet, fi.atmosphere, fi.stop, fi.options, fi.heating
+    )
+    heating = tps = None
+    if options.tps is not None:
+        if vehicle.mesh is None:
+            raise ParameterError("thermal", f"TPS design needs the vehicle's mesh; {vehicle.name!r} has none")
+        heating = vehicle_heating(vehicle, tr, options.tps)
+        tps = design_tps(vehicle.mesh, heating, options.tps)
+    return fi, tr, heating, tps
 
 
 def mass_breakdown(entry_mass: float, tps: TPSDesign | None) -> tuple[MassBreakdown, bool]:
