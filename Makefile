@@ -18,8 +18,11 @@ $(VENV)/.installed-test: $(BIN)/python pyproject.toml
 	$(BIN)/python -m pip install --quiet -e ".[test]"
 	touch $@ $(VENV)/.installed
 
+# the main job: seed 000's glider study (mass against crossrange) at a reduced budget, on two local
+# Dask workers; resumable (a second run reads the record back); report, front and record under out/
 demo: $(VENV)/.installed
-	$(BIN)/reentry profile examples/cases/demo.toml --out $(OUT)
+	$(BIN)/reentry optimize examples/studies/glider_pareto.toml -o $(OUT)/glider_pareto --resume \
+		--workers 2 --population 20 --generations 6 --compare examples/studies/glider_000_table3.csv
 
 # the layer and config contracts of DESIGN.md, the style checks, then the whole suite
 test: $(VENV)/.installed-test

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 from pathlib import Path
@@ -22,6 +23,8 @@ def register(sub) -> None:
         "--budget-evals", type=int, metavar="N", help="stop after the generation reaching N records"
     )
     op.add_argument("--seed", type=int, help="random seed (default: the study's)")
+    op.add_argument("--population", type=int, help="population size (default: the study's)")
+    op.add_argument("--generations", type=int, help="number of generations (default: the study's)")
     op.add_argument("--json", action="store_true", help="print the summary as JSON")
     op.add_argument("--quiet", action="store_true", help="no progress display")
     op.add_argument("--no-report", action="store_true", help="skip the HTML report of the chosen designs")
@@ -67,6 +70,12 @@ def _cmd_optimize(args: argparse.Namespace) -> int:
     case = load(args.study)
     study = build.study(case, args.study.parent, str(args.study))
     settings = build.optimizer_settings(case, args.seed, args.budget_evals)
+    if args.population is not None or args.generations is not None:
+        settings = dataclasses.replace(
+            settings,
+            population=args.population or settings.population,
+            generations=args.generations or settings.generations,
+        )
     record = args.out / "run.sqlite"
     client = _client(args)
     try:
