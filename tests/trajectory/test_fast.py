@@ -53,7 +53,7 @@ def test_compiled_path_constant_attitude_and_refusals():
     with pytest.raises(TypeError, match="guidance"):
         fast_simulate(veh, INIT, lambda s: Controls(0.5))
     with pytest.raises(TypeError, match="schedule or constant"):
-        fast_simulate(veh, INIT, DragTracking(veh, np.array([1.0, 2.0]), np.array([1.0, 1.0]), lambda s: LAW(s)))
+        fast_simulate(veh, INIT, DragTracking(veh, np.array([1.0, 2.0]), np.array([1.0, 1.0]), LAW.__call__))
 
 
 def test_compiled_monte_carlo_equals_the_numpy_lockstep():

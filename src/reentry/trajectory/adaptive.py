@@ -82,7 +82,7 @@ def _combine(K, coef, row, s, y, h, out):
 @njit(cache=True)
 def try_step(t, y, h, K, tab, d, w, fac, rtol, atol, y_new, work, f):
     """One DOP853 trial step from (t, y) with K[0] = f(y): y_new, K[12] = f(y_new); the error norm"""
-    a, b, c, e3, e5 = tab[0], tab[1], tab[2], tab[3], tab[4]
+    a, b, e3, e5 = tab[0], tab[1], tab[3], tab[4]
     n_st = b.size
     n = y.size
     for s in range(1, n_st + 1):

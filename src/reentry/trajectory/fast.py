@@ -63,7 +63,7 @@ TABLE_STEP = 5.0
 def _held_stage(t, y, args, out):
     """dy/dt with (α, σ) held, into out: the RK4 stage of the compiled path"""
     d, fac, alpha, bank = args
-    r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, d, fac)
+    r, _, lat, v, _, _, m, _, rho, mach = air_data(y, d, fac)
     derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, fac, out)
 
 
@@ -103,7 +103,7 @@ def _fly_one(y0, dt, t_max, out_step, d, limits, fac, heat_k, nose, record):
         w[0], w[1], w[2] = w[3], w[4], w[5]
         lift, drag, side = derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, fac, k[0])
         if record:
-            slot = int(math.floor(t / out_step + 1e-9))
+            slot = math.floor(t / out_step + 1e-9)
             if slot > last and i_rec < n_rec - 1:
                 last = slot
                 ts[i_rec], ys[:, i_rec], ctl[0, i_rec], ctl[1, i_rec] = t, y, alpha, bank
@@ -175,7 +175,7 @@ def atmosphere_table(atmosphere=US76_ATMOSPHERE, top: float = 300e3, step: float
 
 @functools.lru_cache(maxsize=16)
 def _table(atmosphere, low: float, top: float, step: float):
-    h = low + step * np.arange(int(round((top - low) / step)) + 1)
+    h = low + step * np.arange(round((top - low) / step) + 1)
     s = atmosphere(h, clamp=True)
     return float(low), float(step), np.log(s.density), np.array(s.speed_of_sound, float)
 
@@ -267,7 +267,9 @@ def compiled_simulate(
         )  # fmt: skip
     system = FlightSystem(dyn, vehicle, atmosphere)
     controls = Controls(ctl[0].copy(), ctl[1].copy(), np.zeros(ts.size))
-    return build_trajectory(ts.copy(), ys.copy(), controls, STOP_REASONS[code], system, planet, initial, heating)
+    return build_trajectory(
+        ts.copy(), ys.copy(), controls, STOP_REASONS[code], system, planet, initial, heating
+    )
 
 
 @dataclass(frozen=True)
@@ -303,4 +305,6 @@ def fast_simulate(
     held over each step (:func:`compiled_simulate` with ``method="RK4"``, output every step)."""
     opt = _RK4Options(step)
     dyn = SphericalRotating.of(planet, gravity, rotation)
-    return compiled_simulate(vehicle, initial, law, planet, atmosphere, stop or StopConditions(), opt, dyn, tables=tables)
+    return compiled_simulate(
+        vehicle, initial, law, planet, atmosphere, stop or StopConditions(), opt, dyn, tables=tables
+    )

@@ -280,7 +280,7 @@ def pack(sysp, atm, aero, law: CompiledLaw) -> FloatArray:
     o_atm = HEADER
     o_aero = o_atm + 2 * n_atm
     o_law = o_aero + am.size + aa.size + 2 * cl.size
-    head[ATM_H0:LAW_AT + 1] = (h0, dh, n_atm, o_atm, o_atm + n_atm, am.size, aa.size, o_aero, o_law)
+    head[ATM_H0 : LAW_AT + 1] = (h0, dh, n_atm, o_atm, o_atm + n_atm, am.size, aa.size, o_aero, o_law)
     lh = np.zeros(L_DATA)
     lh[:4] = (law.kind, law.variable, law.points.size, law.reference.shape[1])
     lh[L_GAINS:L_NORMAL], lh[L_NORMAL:L_STATE0], lh[L_STATE0:L_NM] = law.gains, law.normal, law.state0
