@@ -51,3 +51,17 @@ def test_table_3_designs_against_000_constraints(table_3):
     mass = {k: r.objectives[0] for k, r in table_3.items()}
     cross = {k: r.objectives[1] for k, r in table_3.items()}
     assert mass["D"] > mass["B"] > mass["A"] and cross["D"] > cross["B"]
+
+
+def test_governing_panels_against_every_panel(study, table_3):
+    """The study marches each zone's governing panels only (examples/studies/glider_pareto.toml:
+    ``governing_panels``); against marching every panel, its constraint values agree within 2 % (the
+    performance issue's check) at Table 3's configuration D."""
+    import dataclasses
+
+    tps = dataclasses.replace(study.options.tps, governing_panels=None)
+    full = dataclasses.replace(study, options=dataclasses.replace(study.options, tps=tps))
+    x = (10.122, 9.0, 0.598, 37.0, 0.38, 30.0, 0.05)
+    every = full.evaluate(x)
+    assert every.constraints == pytest.approx(table_3["D"].constraints, rel=0.02)
+    assert every.objectives == pytest.approx(table_3["D"].objectives, rel=0.02)

@@ -102,8 +102,13 @@ def _report(study, res, args) -> Path:
 
     chosen = []
     for label, rec in picks(res.front, [o.sense for o in study.objectives]):
+        design, mission, options = study.point(rec.x)
+        if options.tps is not None:  # the report's maps: every panel marched, not only the governing ones
+            options = dataclasses.replace(
+                options, tps=dataclasses.replace(options.tps, governing_panels=None)
+            )
         try:
-            ev = evaluate(*study.point(rec.x))
+            ev = evaluate(design, mission, options)
         except Exception:
             ev = None
         chosen.append(Pick(label, rec, ev))

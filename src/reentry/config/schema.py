@@ -484,6 +484,13 @@ class ThermalSpec(_Model):
     )
     transition_reynolds: float = Field(1.0e6, gt=0.0, description="transition Reynolds number (003: 1e6)")
     cells_per_layer: int = Field(12, ge=2, le=200, description="conduction cells per TPS layer")
+    governing_panels: int | None = Field(
+        None,
+        ge=1,
+        le=100_000,
+        description="march only this many governing panels per zone and criterion (peak heating, heat load, "
+        "load per thickness): a study's setting; default: every panel",
+    )
     size: bool = Field(False, description="size the body TPS thickness per heat-load zone (true/false)")
     zones: int = Field(8, ge=1, le=200, description="heat-load zones for sizing")
     time_step_s: float = Field(2.0, gt=0.0, le=60.0, description="conduction time step [s]")

@@ -136,8 +136,9 @@ def evaluate(
     design: VehicleDesign, mission: Mission, options: EvaluationOptions, vehicle: Vehicle | None = None
 ) -> Evaluation:
     """Fly and size one design (see the module docstring). ``vehicle``: the design's vehicle when the
-    caller has already built it (it is built here otherwise). With a mass model the flight mass is the
-    model's gross estimate (its own TPS estimate first, then the sized TPS), closed over the flights."""
+    caller has already built it (it is built here otherwise). With a mass model the flight mass is closed
+    on the model's gross estimate over the flights: the first at the design's mass (or, without one, the
+    model's estimate with its own TPS guess), the next at the estimate with the sized TPS."""
     vehicle = vehicle if vehicle is not None else build_vehicle(design)
     if design.aero_table is not None:
         aero = design.aero_table
@@ -146,7 +147,8 @@ def evaluate(
             raise ParameterError("aero", "evaluating a vehicle with a mesh needs the aerodynamic options")
         aero = flight_aero(vehicle, options.aero)
     mo = options.mass
-    if mo is not None:
+    if mo is not None and vehicle.mass is None:
+        # no flight mass given: the first flight at the model's estimate with its own TPS guess
         vehicle = dataclasses.replace(vehicle, mass=_model_mass(vehicle, mo, ()).total)
     for _ in range(mo.passes if mo is not None else 1):
         fi, tr, heating, tps = _fly_and_heat(vehicle, aero, mission, options)

@@ -100,13 +100,13 @@ OUTPUTS: dict[str, Output] = {
             "max_surface_temperature_K",
             "K",
             "hottest outer wall on any panel",
-            lambda ev: float(_tps(ev).max_surface_temperature.max()),
+            lambda ev: float(np.nanmax(_tps(ev).max_surface_temperature)),
         ),
         Output(
             "max_structure_temperature_K",
             "K",
             "hottest structure (TPS back face)",
-            lambda ev: float(_tps(ev).max_structure_temperature.max()),
+            lambda ev: float(np.nanmax(_tps(ev).max_structure_temperature)),
         ),
         Output(
             "volume_m3", "m³", "enclosed volume of the vehicle mesh", lambda ev: float(ev.vehicle.mesh.volume)

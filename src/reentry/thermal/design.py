@@ -41,7 +41,9 @@ UNSIZED_THICKNESS = 0.5
 class TPSOptions:
     """How the TPS is laid out, modelled and sized (SI; names carry their unit where not base SI).
 
-    Materials are :class:`Material` objects; ``cabin`` the 003 §4(c) model or ``None``."""
+    Materials are :class:`Material` objects; ``cabin`` the 003 §4(c) model or ``None``;
+    ``governing_panels``: march only this many governing panels per zone and material (by peak heating and
+    by heat load, :func:`governing`) instead of every panel — a design study's setting; ``None``: all."""
 
     nose_material: Material
     body_material: Material
@@ -73,6 +75,7 @@ class TPSOptions:
     bilinear_break_station: float = 0.2
     bilinear_leeward_ratio: float = 0.5
     inner_wall_limit_K: float | None = None
+    governing_panels: int | None = None
 
 
 @dataclass(frozen=True)
@@ -136,7 +139,7 @@ class TPSDesign:
     @property
     def structure_margin(self) -> float:
         """Structure (bondline) limit less the hottest structure [K] (negative: over the limit)."""
-        return self.options.structure_limit_K - float(self.max_structure_temperature.max())
+        return self.options.structure_limit_K - float(np.nanmax(self.max_structure_temperature))
 
     @property
     def peak_stagnation_temperature(self) -> float:
@@ -176,8 +179,8 @@ class TPSDesign:
             "peak_stagnation_temperature_K": self.peak_stagnation_temperature,
             "heat_load_J_m2": self.stagnation_heat_load,
             "hot_wall": o.hot_wall,
-            "max_surface_temperature_K": float(self.max_surface_temperature.max()),
-            "max_structure_temperature_K": float(self.max_structure_temperature.max()),
+            "max_surface_temperature_K": float(np.nanmax(self.max_surface_temperature)),
+            "max_structure_temperature_K": float(np.nanmax(self.max_structure_temperature)),
             "structure_limit_K": o.structure_limit_K if o.structure else None,
             "structure_margin_K": self.structure_margin if o.structure else None,
             "fixed_temperature_leeward_panels": int(self.fixed_temperature.sum()),
@@ -195,7 +198,7 @@ class TPSDesign:
             },
         }
         if o.inner_wall_limit_K is not None:
-            back = float(self.max_structure_temperature.max())
+            back = float(np.nanmax(self.max_structure_temperature))
             out["inner_wall_max_temperature_K"] = back
             out["inner_wall_limit_K"] = o.inner_wall_limit_K
             out["inner_wall_limit_ok"] = back <= o.inner_wall_limit_K
@@ -304,18 +307,38 @@ class _PanelMarch:
     load: FloatArray
 
 
+def governing(q: FloatArray, t: FloatArray, thickness: FloatArray, count: int) -> NDArray[np.intp]:
+    """Columns of ``q`` (n_t, P) that govern a zone's temperatures: the ``count`` with the highest peak
+    heating (the outer wall), with the highest heat load and with the highest heat load per thickness
+    (the back face of a thin part of a varying-thickness TPS)."""
+    if q.shape[1] <= 3 * count:
+        return np.arange(q.shape[1])
+    heat = np.trapezoid(q, t, axis=0)
+    ranks = (q.max(axis=0), heat, heat / np.maximum(thickness, 1e-6))
+    return np.unique(np.concatenate([np.argsort(r)[-count:] for r in ranks]))
+
+
 def _march_panels(mesh, options, loads: _Loads, nose, fixed, thick) -> _PanelMarch:
-    """Every panel's stack through the entry, nose and body materials, free or held walls in groups."""
+    """Every panel's stack through the entry, nose and body materials, free or held walls in groups; with
+    ``governing_panels`` only each group's governing panels are marched (the others' temperatures NaN,
+    their peak heating and heat load those of the heating at the initial wall temperature)."""
     o, t = options, loads.time
-    surf, back, peak, load = (np.empty(mesh.n_panels) for _ in range(4))
+    surf, back = np.full(mesh.n_panels, np.nan), np.full(mesh.n_panels, np.nan)
+    cold = loads.q - loads.s * o.initial_temperature_K
+    peak, load = cold.max(axis=0), np.trapezoid(cold, t, axis=0)
     kw = {"initial_temperature": o.initial_temperature_K, "scheme": o.conduction_scheme}
     for sel, mat in ((nose, o.nose_material), (~nose, o.body_material)):
-        for part, held in ((sel & ~fixed, False), (sel & fixed, True)):
-            if not part.any():
+        for group, held in ((sel & ~fixed, False), (sel & fixed, True)):
+            if not group.any():
                 continue
+            part = np.nonzero(group)[0]
+            if o.governing_panels and not held:
+                part = part[governing(loads.q[:, part], t, thick[part], o.governing_panels)]
+            elif o.governing_panels:
+                part = part[:1]  # a wall held at one temperature: every held panel of a material is alike
             stack = tps_stack(o, mat, thick[part])
             if held:
-                wall = np.full((t.size, int(part.sum())), o.leeward_temperature_K)
+                wall = np.full((t.size, part.size), o.leeward_temperature_K)
                 res = solve_conduction(stack, t, surface_temperature=wall, **kw)
             else:
                 res = march(o, stack, t, loads.q[:, part], loads.s[:, part])
@@ -384,7 +407,7 @@ def design_tps(mesh: Mesh, heat: PanelHeating, options: TPSOptions) -> TPSDesign
     checks = tuple(
         MaterialCheck(
             m.name,
-            float(panels.surface[sel].max()) if sel.any() else math.nan,
+            float(np.nanmax(panels.surface[sel])) if sel.any() else math.nan,
             m.max_temperature,
             float(mesh.areas[sel].sum()),
             tps_mass(mesh.areas[sel], counted[sel], m.density),
