@@ -149,8 +149,9 @@ def spherical_eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omeg
     vg = lift_t * cb - side * sb + (-g_r * cg - g_n * sg * cp) + v * v * cg / r + 2.0 * omega * v * cl * sp
     vg = vg + w2 * r * cl * (cg * cl + sg * cp * sl)
     out[4] = vg / v
-    vcp = lift_t * sb + side * cb - g_n * sp + v * v * cg * cg * sp * math.tan(lat) / r
-    vcp = vcp - 2.0 * omega * v * cg * (math.tan(gam) * cp * cl - sl) + w2 * r * sp * sl * cl
+    # tan φ = sin φ / cos φ, tan γ = sin γ / cos γ: two transcendental calls fewer than eom's own form
+    vcp = lift_t * sb + side * cb - g_n * sp + v * v * cg * cg * sp * (sl / cl) / r
+    vcp = vcp - 2.0 * omega * v * cg * ((sg / cg) * cp * cl - sl) + w2 * r * sp * sl * cl
     out[5] = vcp / (v * cg)
     out[6] = -mdot
 

@@ -4,7 +4,7 @@ stop condition are frozen at the crossing.
 
 The integrator is the one of :func:`.simulate` with ``method="RK4"`` (:func:`.integrate.fly_rk4`, the same
 equations, stops and guidance-law state, vectorized over the batch), so a run without dispersions is that
-simulation; the compiled path (:mod:`.fast`) runs the same RK4 step and stops in numba."""
+simulation; the compiled path (:mod:`.fast`) runs the same RK4 step, stops and laws in numba."""
 
 from __future__ import annotations
 
@@ -110,10 +110,12 @@ def monte_carlo(
 ) -> MonteCarloResult:
     """Integrate ``n`` dispersed trajectories (RK4, ``step`` [s]).
 
-    With table or constant aerodynamics, constant or scheduled guidance and no heating model other than
-    Sutton–Graves, the compiled path runs each trajectory in numba, in parallel threads (its atmosphere
-    is tabulated, see :func:`.fast.atmosphere_table`); otherwise all trajectories advance in lockstep as
-    numpy arrays. Both use the same dispersed samples.
+    With table or constant aerodynamics, a guidance law with a compiled form (constant, schedules, the
+    000 waypoints, drag tracking with its lateral logic) and no heating model other than Sutton–Graves,
+    the compiled path runs each trajectory in numba, in parallel threads (``prange``; its atmosphere is
+    tabulated, see :func:`.fast.atmosphere_table`): a trajectory depends only on its own samples, so a
+    seed gives the same result whatever the thread count. Otherwise all trajectories advance in
+    lockstep as numpy arrays. Both use the same dispersed samples.
     """
     if n < 1:
         raise ValueError(f"number of runs must be at least 1, got {n}")
