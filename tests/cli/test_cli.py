@@ -105,7 +105,7 @@ def test_profile_job_writes_outputs(tmp_path, capsys):
     e = summary["entry_conditions"]
     # q = rho V^2 / 2 at 120 km (US76 Table I density 2.222e-8) and 7835 m/s
     assert e["dynamic_pressure_Pa"] == pytest.approx(0.5 * 2.222e-8 * 7835.0**2, rel=1e-2)
-    assert e["continuum_below_altitude_m"] < e["altitude_m"] < e["free_molecular_below_altitude_m"]
+    assert e["continuum_below_altitude_m"] < e["altitude_m"] < e["free_molecular_above_altitude_m"]
     assert summary["vehicle_mesh"]["closed"] and summary["vehicle_mesh"]["panels"] > 1000
     for name in (
         "atmosphere_profile.csv",

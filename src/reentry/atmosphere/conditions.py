@@ -33,7 +33,7 @@ class EntryConditions:
     gravity_m_s2: float
     circular_speed_m_s: float
     speed_over_circular: float
-    free_molecular_below_altitude_m: float
+    free_molecular_above_altitude_m: float
     continuum_below_altitude_m: float
 
 
@@ -82,6 +82,6 @@ def entry_conditions(
         gravity_m_s2=float(-g_r),
         circular_speed_m_s=vc,
         speed_over_circular=speed / vc,
-        free_molecular_below_altitude_m=knudsen_crossing(profile_altitude, kn, FREE_MOLECULAR_KN),
+        free_molecular_above_altitude_m=knudsen_crossing(profile_altitude, kn, FREE_MOLECULAR_KN),
         continuum_below_altitude_m=knudsen_crossing(profile_altitude, kn, CONTINUUM_KN),
     )

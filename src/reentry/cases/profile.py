@@ -18,7 +18,8 @@ from pathlib import Path
 import numpy as np
 
 from reentry.aero import FlightConditions, inclination_coefficients
-from reentry.aero.regimes import MultiRegimeModel
+from reentry.aero import options as aero_options
+from reentry.aero.regimes import MultiRegimeModel, select_regimes
 from reentry.atmosphere import US76, AtmosphereState
 from reentry.atmosphere.conditions import EntryConditions, entry_conditions
 from reentry.cases import build
@@ -60,28 +61,30 @@ def run_profile(
         state, out / "atmosphere_profile.png", title=f"Atmosphere: {case.atmosphere.model}"
     )
 
-    entry = None
-    if case.mission is not None:
-        e = case.mission.entry.to_state()
-        l_ref = 1.0
-        if case.vehicle is not None and case.vehicle.reference_length_m is not None:
-            l_ref = case.vehicle.reference_length_m
-        entry = entry_conditions(atm, planet, gravity_model, e.altitude, e.speed, e.latitude, l_ref, z)
-
     vehicle_files: tuple[Path, ...] = ()
     vehicle_summary = None
+    all_mach_note = None
+    l_ref = 1.0
     if case.vehicle is not None:
         _, vehicle = case_vehicle(case, base_dir, "<case>")
         mesh = vehicle.mesh
         vehicle_summary = mesh.summary()
-        z = mesh.centroids[:, 0]
+        if mesh.reference is not None:
+            l_ref = mesh.reference.length  # the case's reference length, else the family's
+        x = mesh.centroids[:, 0]
         vehicle_files = (
-            write_mesh(mesh, out / "vehicle.vtu", fields={"x_over_length": z / max(mesh.length, 1e-12)}),
+            write_mesh(mesh, out / "vehicle.vtu", fields={"x_over_length": x / max(mesh.length, 1e-12)}),
             plot_mesh(mesh, out / "vehicle.png", title=f"{case.vehicle.name} ({case.vehicle.family})"),
         )
         if case.mission is not None and mesh.reference is not None:
             vehicle_files += _aero_sweep(case, mesh, atm, out)
-            vehicle_files += _mach_sweep(case, mesh, out)
+            files, all_mach_note = _mach_sweep(case, mesh, out)
+            vehicle_files += files
+
+    entry = None
+    if case.mission is not None:
+        e = case.mission.entry.to_state()
+        entry = entry_conditions(atm, planet, gravity_model, e.altitude, e.speed, e.latitude, l_ref, z)
 
     summary = {
         "title": case.title,
@@ -91,6 +94,7 @@ def run_profile(
         "vehicle": case.vehicle.name if case.vehicle else None,
         "entry_conditions": asdict(entry) if entry else None,
         "vehicle_mesh": vehicle_summary,
+        "aero_all_mach_note": all_mach_note,
         "files": {"profile_csv": str(csv_path), "profile_png": str(png_path)}
         | {p.stem + p.suffix.replace(".", "_"): str(p) for p in vehicle_files},
     }
@@ -116,15 +120,28 @@ def _aero_sweep(case: CaseFile, mesh, atm, out: Path) -> tuple[Path, ...]:
     return path, png
 
 
-def _mach_sweep(case: CaseFile, mesh, out: Path) -> tuple[Path, ...]:
+def _mach_sweep(case: CaseFile, mesh, out: Path) -> tuple[tuple[Path, ...], str | None]:
     """One multi-regime model from landing to entry speed (panel method, transonic blend, the vehicle's
-    inclination methods) at 000's waypoint angles of attack: ``aero_all_mach.csv`` and ``.png``."""
+    inclination methods) at 000's waypoint angles of attack: ``aero_all_mach.csv`` and ``.png``, and a
+    note when part of the range was left out.
+
+    A mesh above the panel method's dense-matrix limit (and no ``solve_panels`` coarsening asked for)
+    gets the inclination-method Mach numbers only: the coarsened solve is opt-in (see
+    :func:`reentry.aero.potential.solve_mesh`), so the job does not choose it silently, nor fails."""
     model, _ = build.pressure_models(case.vehicle.aero)
     mach = np.array(
         [0.2, 0.3, 0.5, 0.7, 0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.5, 2, 3, 5, 8, 12, 18, 25]
     )
     alpha_deg = (10.0, 40.0)
     regimes = build.regime_options(case.vehicle.aero)
+    note = None
+    if mesh.n_panels > aero_options.MAX_DENSE_PANELS and not regimes.potential.solve_panels:
+        keep = select_regimes(mach, regimes) == "inclination"
+        note = (
+            f"Mach < {mach[keep].min():g} left out: {mesh.n_panels} panels exceed the panel method's "
+            f"limit of {aero_options.MAX_DENSE_PANELS} (set solve_panels or a coarser mesh)"
+        )
+        mach = mach[keep]
     c = MultiRegimeModel(mesh, model, None, regimes).coefficients(
         FlightConditions.grid(mach, np.radians(alpha_deg), 0.0, 0.0)
     )
@@ -134,10 +151,9 @@ def _mach_sweep(case: CaseFile, mesh, out: Path) -> tuple[Path, ...]:
         k: {f"α {a:g}°": getattr(c, k)[i::n_a] for i, a in enumerate(alpha_deg)}
         for k in ("CL", "CD", "L_over_D", "Cm")
     }
-    png = plot_coefficients(
-        mach, curves, out / "aero_all_mach.png", f"{case.vehicle.name}: Mach 0.2–25", "Mach number", True
-    )
-    return path, png
+    title = f"{case.vehicle.name}: Mach {mach[0]:g}–{mach[-1]:g}"
+    png = plot_coefficients(mach, curves, out / "aero_all_mach.png", title, "Mach number", True)
+    return (path, png), note
 
 
 def _write_records(path: Path, rows: list[dict[str, float]]) -> Path:

@@ -175,8 +175,11 @@ def _cmd_profile(args: argparse.Namespace) -> int:
             f"q = {e.dynamic_pressure_Pa:.3g} Pa, Kn = {e.knudsen:.3g} on {e.reference_length_m:g} m, "
             f"V/V_circ = {e.speed_over_circular:.3f}"
         )
-        fm, co = e.free_molecular_below_altitude_m / 1e3, e.continuum_below_altitude_m / 1e3
+        fm, co = e.free_molecular_above_altitude_m / 1e3, e.continuum_below_altitude_m / 1e3
         print(f"Flow regime on this vehicle: free-molecular above {fm:.1f} km, continuum below {co:.1f} km")
+    summary = json.loads(res.summary_json.read_text())
+    if summary.get("aero_all_mach_note"):
+        print(f"Aerodynamics over Mach: {summary['aero_all_mach_note']}")
     print("Outputs:")
     for p in (*res.vehicle_files, res.profile_csv, res.profile_png, res.summary_json):
         print(f"  {p}")
