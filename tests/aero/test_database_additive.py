@@ -96,7 +96,8 @@ def test_checkpointed_parts_resume(tmp_path):
     b = FamilyBuilder("starship", COARSE, REF)
     first = build_database(b, grid, MODELS["modified_newtonian"], checkpoint=tmp_path / "p", progress=False)
     files = sorted(p.name for p in (tmp_path / "p").iterdir())
-    assert files == ["fixed_000000.npz", "part_000000.npz", "part_000001.npz", "part_000002.npz"]
+    parts = ["fixed_000000.npz", "part_000000.npz", "part_000001.npz", "part_000002.npz"]
+    assert files == ["fingerprint.txt", *parts]
     (tmp_path / "p" / "part_000001.npz").unlink()  # as if killed before it finished
     second = build_database(b, grid, MODELS["modified_newtonian"], checkpoint=tmp_path / "p", progress=False)
     np.testing.assert_array_equal(second.dataset["Cm"].values, first.dataset["Cm"].values)

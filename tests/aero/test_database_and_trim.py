@@ -228,3 +228,67 @@ def test_a_file_with_degree_axes_is_read_in_radians(starship_db, tmp_path):
         starship_db.interpolate(10.0, a, 0.0, ctl)["CN"],
         rtol=1e-12,
     )
+
+
+def test_checkpoint_of_other_inputs_is_discarded_and_corrupt_parts_recomputed(tmp_path):
+    """A checkpoint is fingerprinted by everything the build depends on: reusing it after a change of the
+    vehicle's parameters would mix stale coefficients into a file labelled with the new inputs (the
+    reliability issue measured |ΔC_m| up to 3.73), so its parts are discarded, with a warning; an empty or
+    truncated part is recomputed, not a traceback."""
+    grid = Grid((5.0,), tuple(np.radians([0.0, 30.0])), controls={"rear_fin_deg": (-30.0, 0.0)})
+    ckpt = tmp_path / "parts"
+    build_database(CountingBuilder("starship", COARSE, REF), grid, MN, checkpoint=ckpt, progress=False)
+    longer = CountingBuilder("starship", {**COARSE, "body_length_m": 55.0}, REF)
+    CountingBuilder.calls = []
+    with pytest.warns(UserWarning, match="written for other inputs"):
+        changed = build_database(longer, grid, MN, checkpoint=ckpt, progress=False)
+    assert {"rear_fin_deg": 0.0} in CountingBuilder.calls and {"rear_fin_deg": -30.0} in CountingBuilder.calls
+    fresh = build_database(longer, grid, MN, progress=False)
+    np.testing.assert_array_equal(changed.dataset["Cm"].values, fresh.dataset["Cm"].values)
+    (ckpt / "combo_000000.npz").write_bytes(b"")  # killed while writing
+    (ckpt / "combo_000001.npz").write_bytes(b"PK\x03\x04 truncated")
+    CountingBuilder.calls = []
+    again = build_database(longer, grid, MN, reference=REF, checkpoint=ckpt, progress=False)
+    assert len(CountingBuilder.calls) == 2  # both parts, nothing else
+    np.testing.assert_array_equal(again.dataset["Cm"].values, fresh.dataset["Cm"].values)
+
+
+def test_pool_workers_end_with_their_parent(tmp_path):
+    """kill -9 of a parallel build leaves no pool worker behind (the reliability issue saw both workers of
+    ``aerodb --workers 2`` live on for over 10 minutes)."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    script = tmp_path / "parent.py"
+    script.write_text(
+        "import os, sys, time\n"
+        "from concurrent.futures import ProcessPoolExecutor\n"
+        "from reentry.aero.database_build import die_with_parent\n"
+        "def child(_):\n"
+        "    return os.getpid()\n"
+        "with ProcessPoolExecutor(2, initializer=die_with_parent) as pool:\n"
+        "    print(*pool.map(child, range(8)), flush=True)\n"
+        "    time.sleep(600)\n"
+    )
+    proc = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True)
+    pids = {int(p) for p in proc.stdout.readline().split()}
+    assert pids and os.getpid() not in pids
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    deadline = time.time() + 10.0
+    alive = set(pids)
+    while alive and time.time() < deadline:
+        for pid in list(alive):
+            try:
+                os.kill(pid, 0)
+                # a zombie still answers kill(0): count it as gone once it is no longer running
+                with open(f"/proc/{pid}/stat") as fh:
+                    if fh.read().split()[2] == "Z":
+                        alive.discard(pid)
+            except (ProcessLookupError, FileNotFoundError):
+                alive.discard(pid)
+        time.sleep(0.1)
+    assert not alive

@@ -16,6 +16,7 @@ import hashlib
 import itertools
 import json
 import math
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -32,7 +33,9 @@ from reentry.aero.database_build import (
     _Job,
     additive_refusal,
     additive_results,
+    checkpoint_fingerprint,
     evaluate_combos,
+    prepare_checkpoint,
 )
 from reentry.aero.database_build import evaluate_mesh as evaluate_mesh  # re-exported
 from reentry.aero.model import FrictionModel, PressureModel
@@ -330,6 +333,9 @@ def build_database(
     combos = grid.combos()
     ref = reference or builder(combos[0]).reference
     ckpt = Path(checkpoint) if checkpoint is not None else None
+    fingerprint = checkpoint_fingerprint(builder, grid, model, friction, ref, regimes, dict(metadata or {}))
+    if prepare_checkpoint(ckpt, fingerprint):
+        warnings.warn(f"{ckpt}: written for other inputs; its parts were discarded", stacklevel=2)
     refused = additive_refusal(builder, grid, friction, regimes)
     if refused is None:
         try:

@@ -23,7 +23,15 @@ checkpoint folder) so that a killed build resumes without redoing them.
 
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
+import hashlib
 import itertools
+import os
+import signal
+import threading
+import time
+import zipfile
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
@@ -33,6 +41,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
+from reentry import __version__
 from reentry.aero import gas
 from reentry.aero.coefficients import BODY_KEYS, FlightConditions, body_axes
 from reentry.aero.inclination import _method_groups, inclination_coefficients, single_blas_thread
@@ -190,6 +199,61 @@ def _progress(enabled: bool, per_item: int):
     )
 
 
+def _read_part(path: Path) -> dict[str, FloatArray] | None:
+    """A saved part, or ``None`` when the file is empty, truncated or not an archive (recomputed then)."""
+    try:
+        with np.load(path) as z:
+            return {n: z[n] for n in z.files}
+    except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile):
+        return None
+
+
+def checkpoint_fingerprint(*inputs: object) -> str:
+    """A hash of everything a database build depends on (builder with its family parameters, grid,
+    methods, reference, regimes, metadata such as the vehicle file's hash) and the code version."""
+    text = repr((__version__, *inputs))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def prepare_checkpoint(ckpt: Path | None, fingerprint: str) -> bool:
+    """Make ``ckpt`` hold parts of this build only: a folder written for other inputs (or without a
+    fingerprint) is emptied of its parts, so nothing stale is mixed in. Returns whether it was reset."""
+    if ckpt is None:
+        return False
+    ckpt.mkdir(parents=True, exist_ok=True)
+    stamp = ckpt / "fingerprint.txt"
+    old = stamp.read_text().strip() if stamp.is_file() else None
+    parts = list(ckpt.glob("*.npz"))
+    reset = old != fingerprint and bool(parts)
+    if reset:
+        for f in parts:
+            f.unlink()
+    if old != fingerprint:
+        tmp = ckpt / "fingerprint.txt.tmp"
+        tmp.write_text(fingerprint + "\n")
+        tmp.replace(stamp)
+    return reset
+
+
+def die_with_parent() -> None:
+    """Worker initializer: the worker ends when its parent does (kill -9 of the command leaves no pool
+    worker behind). Linux: the kernel's parent-death signal; elsewhere a watcher thread on the parent id."""
+    parent = os.getppid()
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6", use_errno=True)
+        if libc.prctl(1, signal.SIGKILL, 0, 0, 0) == 0 and os.getppid() == parent:  # PR_SET_PDEATHSIG
+            return
+    except (OSError, AttributeError):
+        pass
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os._exit(1)
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
 def run_checkpointed(
     fn: Callable, job: object, keys: list, workers: int, ckpt: Path | None, prefix: str, progress: bool,
     per_item: int, label: str,
@@ -203,9 +267,9 @@ def run_checkpointed(
     todo = []
     for k in range(len(keys)):
         f = ckpt / f"{prefix}_{k:06d}.npz" if ckpt else None
-        if f is not None and f.is_file():
-            with np.load(f) as z:
-                results[k] = {n: z[n] for n in z.files}
+        part = _read_part(f) if f is not None and f.is_file() else None
+        if part is not None:
+            results[k] = part
         else:
             todo.append(k)
 
@@ -219,7 +283,9 @@ def run_checkpointed(
     with _progress(progress, per_item) as bar:
         task = bar.add_task(label, total=len(keys), completed=len(keys) - len(todo))
         if workers > 1 and len(todo) > 1:
-            with ProcessPoolExecutor(max_workers=min(workers, len(todo))) as pool:
+            with ProcessPoolExecutor(
+                max_workers=min(workers, len(todo)), initializer=die_with_parent
+            ) as pool:
                 mapped = pool.map(fn, [job] * len(todo), [keys[k] for k in todo])
                 for k, res in zip(todo, mapped, strict=True):
                     done(k, res)
