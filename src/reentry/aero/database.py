@@ -40,6 +40,7 @@ from reentry.aero.database_build import (
 from reentry.aero.database_build import evaluate_mesh as evaluate_mesh  # re-exported
 from reentry.aero.model import FrictionModel, PressureModel
 from reentry.errors import InputError
+from reentry.files import atomic_path
 from reentry.geometry.mesh import Mesh, Reference
 
 FloatArray = NDArray[np.float64]
@@ -146,7 +147,8 @@ class AeroDatabase:
     def save(self, path: str | Path) -> Path:
         """netCDF (classic format through scipy; no netCDF4 library needed), α and β in radians."""
         path = Path(path)
-        self.dataset.to_netcdf(path, engine="scipy")
+        with atomic_path(path) as tmp:
+            self.dataset.to_netcdf(tmp, engine="scipy")
         return path
 
     @classmethod
@@ -174,7 +176,8 @@ class AeroDatabase:
         table = self.dataset[list(VARIABLES)].to_dataframe().reset_index()
         for dim in ANGLE_DIMS_DEG:
             table[dim] = np.round(np.degrees(table[dim].to_numpy(dtype=float)), 9)  # 40, not 39.999…
-        table.rename(columns=ANGLE_DIMS_DEG).to_csv(path, index=False)
+        with atomic_path(path) as tmp:
+            table.rename(columns=ANGLE_DIMS_DEG).to_csv(tmp, index=False)
         return path
 
     def interpolate(

@@ -13,6 +13,7 @@ from matplotlib.collections import PolyCollection
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from numpy.typing import ArrayLike
 
+from reentry.files import atomic_path
 from reentry.geometry.mesh import Mesh
 
 # (horizontal axis, vertical axis, depth axis, depth sign toward the viewer, title)
@@ -93,6 +94,7 @@ def plot_mesh(
         fig.legend(handles, mesh.tag_names, loc="lower center", ncol=min(6, len(handles)))
     fig.suptitle(title or f"{mesh.n_panels} panels")
     path = Path(path)
-    fig.savefig(path, dpi=100)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=100, format=Path(path).suffix.lstrip(".") or "png")
     plt.close(fig)
     return path
