@@ -151,3 +151,20 @@ def test_trimdb_stable_alpha_sweep_and_iso_trim_families(tmp_path, capsys):
         main(["trimdb", str(db), "--mach", "15", "--xcg-m", "27.5", "--controls", "front_fin_deg,flap"]) == 2
     )
     assert "expected two of the database's controls" in capsys.readouterr().err
+
+
+def test_trim_finds_the_capsule_trim_at_alpha_zero(capsys):
+    """The capsule's C_m(0) is round-off (−1e-17) and the default sweep starts at 0: the stable α = 0
+    trim is found (one step below the range is computed) and each equilibrium has C_L, C_D, L/D and
+    C_mα; the human table prints the round-off C_L as 0."""
+    args = ["trim", str(V / "capsule.toml"), "--mach", "10", "--xcg-m", "1.0"]
+    assert main([*args, "--json"]) == 0
+    eq = json.loads(capsys.readouterr().out)["equilibria"]
+    zero = [e for e in eq if e["alpha_deg"] == 0.0]
+    assert zero and zero[0]["stable"] and zero[0]["dCm_dalpha_per_rad"] < 0.0
+    assert zero[0]["CL"] == 0.0 and zero[0]["CD"] > 1.0
+    for e in eq:
+        assert e["L_over_D"] == pytest.approx(e["CL"] / e["CD"], abs=1e-12)
+    assert main(args) == 0
+    out = capsys.readouterr().out
+    assert "C_mα [1/rad]" in out and "L/D" in out and "e-1" not in out

@@ -49,8 +49,15 @@ def cm_about(
     return cm_ref + (x_cg - x_ref) / length * cn - (z_cg - z_ref) / length * ca
 
 
-def equilibria(alpha: ArrayLike, cm: ArrayLike) -> list[Equilibrium]:
-    """Zero crossings of C_m(α) (α increasing [rad]) by linear interpolation, with the local slope."""
+#: |C_m| below this fraction of the curve's largest |C_m| is round-off (C_m(0) = −1e-17 of an
+#: axisymmetric body): a zero, at an end of the sweep an equilibrium
+ROUNDOFF = 1e-9
+
+
+def equilibria(alpha: ArrayLike, cm: ArrayLike, ends: bool = False) -> list[Equilibrium]:
+    """Zero crossings of C_m(α) (α increasing [rad]) by linear interpolation, with the local slope; with
+    ``ends``, also an end of the sweep where C_m is zero to round-off (:data:`ROUNDOFF`), its slope the
+    one-sided difference."""
     a = np.asarray(alpha, dtype=float)
     c = np.asarray(cm, dtype=float)
     out = []
@@ -62,6 +69,28 @@ def equilibria(alpha: ArrayLike, cm: ArrayLike) -> list[Equilibrium]:
         elif c0 * c1 < 0.0:
             t = c0 / (c0 - c1)
             out.append(Equilibrium(float(a[i] + t * (a[i + 1] - a[i])), float((c1 - c0) / (a[i + 1] - a[i]))))
+    if ends and a.size > 1:
+        tol = ROUNDOFF * max(float(np.max(np.abs(c))), 1e-300)
+        step = 1e-6 * float(np.min(np.diff(a)))
+        for i, j in ((0, 1), (-1, -2)):
+            if abs(c[i]) <= tol and not any(abs(e.alpha - a[i]) <= step for e in out):
+                out.append(Equilibrium(float(a[i]), float((c[j] - c[i]) / (a[j] - a[i]))))
+        out.sort(key=lambda e: e.alpha)
+    return out
+
+
+def sweep_equilibria(alpha: ArrayLike, cm: ArrayLike) -> list[Equilibrium]:
+    """Equilibria within [α₁, α_{n−2}] of a sweep computed one step beyond each end of the range asked
+    for (``alpha[0]`` and ``alpha[-1]`` are those extra points): a trim at an end of the range — the
+    α = 0 of a symmetric capsule, whose C_m changes sign there — is then a crossing with its true slope
+    (both signs of α searched), and one that only touches zero to round-off is still reported."""
+    a = np.asarray(alpha, dtype=float)
+    lo, hi = a[1], a[-2]
+    pad = 1e-6 * float(np.min(np.diff(a)))
+    out = []
+    for e in equilibria(a, cm, ends=True):
+        if lo - pad <= e.alpha <= hi + pad:
+            out.append(Equilibrium(float(min(max(e.alpha, lo), hi)), e.slope))
     return out
 
 
@@ -84,9 +113,10 @@ def _pitch_curve(
 def database_equilibria(
     db: AeroDatabase, mach: float, x_cg: float, controls: Mapping[str, float], alpha: ArrayLike | None = None
 ) -> list[Equilibrium]:
-    """Equilibria over the database's α range (or the given α [rad]) for fixed controls."""
+    """Equilibria over the database's α range (or the given α [rad]) for fixed controls, those at an end
+    of the range where C_m is zero to round-off included."""
     a = db.alpha if alpha is None else np.asarray(alpha, dtype=float)
-    return equilibria(a, _pitch_curve(db, mach, a, controls, x_cg)["Cm_cg"])
+    return equilibria(a, _pitch_curve(db, mach, a, controls, x_cg)["Cm_cg"], ends=True)
 
 
 def stable_alpha_vs_xcg(

@@ -8,14 +8,17 @@ import sys
 from pathlib import Path
 
 from reentry.cli.common import (
+    COEFFICIENT_NOISE,
     UserError,
     add_methods,
     add_set,
     case_mesh,
     load,
     load_vehicle,
+    number,
     parse_overrides,
     parse_values,
+    print_table,
 )
 
 
@@ -67,7 +70,12 @@ def register(sub) -> None:
     tr.add_argument("vehicle", type=Path, help="vehicle file")
     tr.add_argument("--mach", type=float, required=True, help="Mach number")
     tr.add_argument("--xcg-m", type=float, required=True, help="centre of mass, x aft of the nose [m]")
-    tr.add_argument("--alpha", default="0:180:1", help="α range [deg] (default 0:180:1)")
+    tr.add_argument(
+        "--alpha",
+        default="0:180:1",
+        help="α range [deg] (default 0:180:1); one step beyond each end is also computed, so a trim at an "
+        "end (α = 0 of a capsule) is found",
+    )
     add_set(tr, "override a family parameter, e.g. front_fin_deg=-90 (repeatable)")
     add_methods(
         tr, "aerodynamic regime (default: the vehicle file's; auto uses the panel method below Mach 0.8)"
@@ -245,13 +253,16 @@ def _cmd_trim(args: argparse.Namespace) -> int:
     import numpy as np
 
     from reentry.aero import FlightConditions, inclination_coefficients
-    from reentry.aero.trim import cm_about, equilibria
+    from reentry.aero.trim import cm_about, sweep_equilibria
 
     case, overrides, mesh, model, _ = _vehicle_and_models(args)
     alpha_deg = np.array(parse_values(args.alpha, "--alpha"))
     if args.mach <= 0:
         raise UserError("--mach must be positive")
-    cond = FlightConditions.grid(args.mach, np.radians(alpha_deg))
+    # one step beyond each end, so that a trim at an end (α = 0 of a capsule) is a crossing
+    step = float(np.min(np.diff(alpha_deg))) if alpha_deg.size > 1 else 1.0
+    ext_deg = np.concatenate(([alpha_deg[0] - step], alpha_deg, [alpha_deg[-1] + step]))
+    cond = FlightConditions.grid(args.mach, np.radians(ext_deg))
     regimes = _regimes_for(case.vehicle.aero, [args.mach], args.regime)
     if regimes is None:
         c = inclination_coefficients(mesh, cond, model)
@@ -261,16 +272,22 @@ def _cmd_trim(args: argparse.Namespace) -> int:
         c = MultiRegimeModel(mesh, model, None, regimes).coefficients(cond)
     ref = mesh.reference
     cm = cm_about(c.Cm, c.CN, c.CA, ref.moment_point[0], args.xcg_m, ref.length)
-    eq = equilibria(np.radians(alpha_deg), cm)
-    result = {
-        "mach": args.mach,
-        "xcg_m": args.xcg_m,
-        "controls": overrides,
-        "equilibria": [
-            {"alpha_deg": float(np.degrees(e.alpha)), "stable": e.stable, "dCm_dalpha_per_rad": e.slope}
-            for e in eq
-        ],
-    }
+    eq = sweep_equilibria(np.radians(ext_deg), cm)
+    a_ext = np.radians(ext_deg)
+    rows = []
+    for e in eq:
+        cl, cd = float(np.interp(e.alpha, a_ext, c.CL)), float(np.interp(e.alpha, a_ext, c.CD))
+        rows.append(
+            {
+                "alpha_deg": _clean(float(np.degrees(e.alpha))),
+                "stable": e.stable,
+                "dCm_dalpha_per_rad": e.slope,
+                "CL": _clean(cl),
+                "CD": cd,
+                "L_over_D": _clean(cl / cd) if cd else float("nan"),
+            }
+        )
+    result = {"mach": args.mach, "xcg_m": args.xcg_m, "controls": overrides, "equilibria": rows}
     if not eq:
         result["reason"] = (
             f"no trim: C_m about x = {args.xcg_m} m does not change sign over α {args.alpha} deg"
@@ -281,8 +298,8 @@ def _cmd_trim(args: argparse.Namespace) -> int:
         label = ", ".join(f"{k}={v:g}" for k, v in overrides.items()) or "as built"
         plot_pitch(
             alpha_deg,
-            {label: cm},
-            {label: [(float(np.degrees(e.alpha)), e.stable) for e in eq]},
+            {label: cm[1:-1]},
+            {label: [(r["alpha_deg"], r["stable"]) for r in rows]},
             args.plot,
             f"{case.vehicle.name}: Mach {args.mach:g}, x_cg {args.xcg_m:g} m",
         )
@@ -292,9 +309,19 @@ def _cmd_trim(args: argparse.Namespace) -> int:
         return 0
     if not eq:
         print(result["reason"])
-    for e in result["equilibria"]:
-        print(f"equilibrium at alpha = {e['alpha_deg']:.2f} deg: {'stable' if e['stable'] else 'unstable'}")
+        return 0
+    cols = ("alpha_deg", "stable", "CL", "CD", "L_over_D", "dCm_dalpha_per_rad")
+    print_table(
+        f"{case.vehicle.name}: pitch equilibria at Mach {args.mach:g}, x_cg = {args.xcg_m:g} m",
+        ["α [°]", "stable", "C_L", "C_D", "L/D", "C_mα [1/rad]"],
+        [[number(r[k], noise=COEFFICIENT_NOISE) for k in cols] for r in rows],
+    )
     return 0
+
+
+def _clean(v: float) -> float:
+    """Round-off (|v| ≤ 1e-12: C_L at α = 0 of a symmetric body) as 0."""
+    return 0.0 if abs(v) <= COEFFICIENT_NOISE else v
 
 
 def _cmd_trimdb(args: argparse.Namespace) -> int:

@@ -100,3 +100,83 @@ def parse_values(text: str, what: str) -> list[float]:
     if not vals or not all(math.isfinite(v) for v in vals):
         raise UserError(f"{what} {text!r}: expected finite numbers")
     return vals
+
+
+#: unit suffixes of the summary keys (longest first) and how a table header writes them
+_UNITS = (
+    ("_kg_m3", "kg/m³"),
+    ("_kg_m2", "kg/m²"),
+    ("_m_s2", "m/s²"),
+    ("_W_m2", "W/m²"),
+    ("_J_m2", "J/m²"),
+    ("_per_rad", "1/rad"),
+    ("_m_s", "m/s"),
+    ("_m2", "m²"),
+    ("_m3", "m³"),
+    ("_Pa", "Pa"),
+    ("_deg", "°"),
+    ("_kg", "kg"),
+    ("_K", "K"),
+    ("_m", "m"),
+    ("_s", "s"),
+    ("_g", "g"),
+)
+
+#: coefficients below this are round-off (C_Y = 5e-18 of a symmetric body at zero sideslip): printed 0
+COEFFICIENT_NOISE = 1e-12
+
+
+def label(key: str) -> str:
+    """A summary key as a table header: ``peak_heat_flux_W_m2`` → ``peak heat flux [W/m²]``."""
+    for suffix, unit in _UNITS:
+        if key.endswith(suffix) and len(key) > len(suffix):
+            return f"{key[: -len(suffix)].replace('_', ' ')} [{unit}]"
+    return key.replace("_", " ")
+
+
+def number(value, digits: int = 5, noise: float = 0.0) -> str:
+    """A value as a table cell: ``digits`` significant figures, |value| ≤ ``noise`` as 0, NaN and None as
+    "–", booleans as yes/no, sequences joined by commas."""
+    if value is None:
+        return "–"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        if math.isnan(value):
+            return "–"
+        if abs(value) <= noise:
+            return "0"
+        return f"{value:.{digits}g}"
+    if isinstance(value, list | tuple):
+        return ", ".join(number(v, digits, noise) for v in value)
+    return str(value)
+
+
+def print_table(title: str, headers: list[str], rows: list[list[str]], width: int = 200) -> None:
+    """A rich table (cells already formatted; markup in them is escaped) on stdout."""
+    from rich.console import Console
+    from rich.markup import escape
+    from rich.table import Table
+
+    t = Table(title=escape(title))
+    for h in headers:
+        t.add_column(escape(h), justify="right")
+    for r in rows:
+        t.add_row(*(escape(c) for c in r))
+    Console(width=width).print(t)
+
+
+def print_pairs(title: str, pairs: dict, noise: float = 0.0, width: int = 160) -> None:
+    """A two-column table of summary keys (as :func:`label` writes them) and their values."""
+    from rich.console import Console
+    from rich.markup import escape
+    from rich.table import Table
+
+    t = Table(title=escape(title), show_header=False)
+    t.add_column(justify="left")
+    t.add_column(justify="right")
+    for k, v in pairs.items():
+        t.add_row(escape(label(k)), escape(number(v, noise=noise)))
+    Console(width=width).print(t)
