@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 from pathlib import Path
 
 from reentry.aero.names import COMPRESSION_METHODS, EXPANSION_METHODS, REGIMES
@@ -37,10 +38,19 @@ def add_set(parser: argparse.ArgumentParser, help_text: str) -> None:
 
 
 def load(path: Path):
-    """The validated case file at ``path``."""
-    from reentry.config import load_case
+    """The validated case file at ``path``; its plausibility warnings (a likely unit mistake) printed on
+    stderr, one line each."""
+    from reentry.config import load_case, plausibility_warnings
 
-    return load_case(path)
+    case = load_case(path)
+    for w in plausibility_warnings(case):
+        warn(f"{path}: {w}")
+    return case
+
+
+def warn(message: str) -> None:
+    """One line ``reentry: warning: ...`` on stderr (stdout stays clean for --json)."""
+    print(f"reentry: warning: {message}", file=sys.stderr)
 
 
 def load_vehicle(path: Path):

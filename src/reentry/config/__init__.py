@@ -7,6 +7,7 @@ turn its parts into physics objects.
 
 from reentry.config.errors import CaseFileError
 from reentry.config.loader import load_case, parse_case, validation_error
+from reentry.config.plausibility import plausibility_warnings
 from reentry.config.schema import (
     FAMILIES,
     AeroSpec,
@@ -34,5 +35,6 @@ __all__ = [
     "VehicleSpec",
     "load_case",
     "parse_case",
+    "plausibility_warnings",
     "validation_error",
 ]
