@@ -1,0 +1,250 @@
+"""Direct collocation of a :class:`.problem.Problem` into a sparse NLP solved by IPOPT through CasADi.
+
+Transcriptions (Betts, *Practical Methods for Optimal Control and Estimation Using Nonlinear
+Programming*, 2nd ed., SIAM 2010, §4.5): **trapezoidal**, x_{k+1} − x_k = h/2 (f_k + f_{k+1}); and
+**Hermite–Simpson** in its separated form, with the interval midpoints' states and controls as variables,
+x_m = (x_k + x_{k+1})/2 + h/8 (f_k − f_{k+1}) and x_{k+1} − x_k = h/6 (f_k + 4 f_m + f_{k+1}). The mesh
+is uniform in normalized time τ ∈ [0, 1], t = t0 + τ T, T the (free) phase duration.
+
+Derivatives are exact: the NLP is built from CasADi expressions (``expand``: one SX graph), and IPOPT
+gets the sparse Jacobian of the constraints and the sparse Hessian of the Lagrangian by algorithmic
+differentiation; no finite differences anywhere.
+
+Scaling (Betts §4.8): every variable is solved for as value / scale, with the scale a characteristic
+magnitude of the variable (the phase's ``scales``, else the largest magnitude of its guess or of its
+finite bounds); the defects are divided by their state's scale, path constraints by their limit, rate
+limits by the control's scale, and the objective by its magnitude at the initial guess.
+"""
+
+from __future__ import annotations
+
+
+import casadi as ca
+import numpy as np
+
+from reentry.mdo.collocation.problem import Phase
+
+FEASIBILITY_TOLERANCE = 1e-6
+
+
+class _NLP:
+    """The growing NLP: variable blocks with bounds, guesses and scales; named constraint blocks."""
+
+    def __init__(self) -> None:
+        self.w, self.w0, self.lbw, self.ubw = [], [], [], []
+        self.g, self.lbg, self.ubg, self.names = [], [], [], []
+
+    def variable(self, name: str, guess, lower, upper, scale):
+        """A block of the guess's shape (rows = quantities, columns = points); returns its unscaled
+        expression. ``lower``, ``upper``, ``scale`` broadcast per row."""
+        guess = np.atleast_2d(np.asarray(guess, float))
+        shape = guess.shape
+        scale = np.broadcast_to(np.asarray(scale, float).reshape(-1, 1), shape)
+        sym = ca.MX.sym(name, *shape)
+        self.w.append(ca.vec(sym))
+        for store, value in ((self.w0, guess), (self.lbw, lower), (self.ubw, upper)):
+            v = np.asarray(value, float)
+            v = np.broadcast_to(v if v.shape == shape or v.ndim == 0 else v.reshape(-1, 1), shape)
+            store.append((v / scale).ravel(order="F"))
+        return sym * ca.DM(scale)
+
+    def constraint(self, name: str, expr, lower, upper) -> None:
+        """Rows of ``expr`` (any shape, flattened column-major) within [lower, upper]."""
+        expr = ca.vec(expr)
+        n = expr.shape[0]
+        self.g.append(expr)
+        self.lbg.append(np.broadcast_to(np.asarray(lower, float), (n,)).ravel())
+        self.ubg.append(np.broadcast_to(np.asarray(upper, float), (n,)).ravel())
+        self.names.extend(f"{name}[{i}]" for i in range(n))
+
+    def arrays(self):
+        cat = np.concatenate
+        return ca.vertcat(*self.w), ca.vertcat(*self.g), cat(self.w0), cat(self.lbw), cat(self.ubw), \
+            cat(self.lbg), cat(self.ubg)  # fmt: skip
+
+
+def _bounds(table, names, default=(-np.inf, np.inf)):
+    lo = np.array([table.get(n, default)[0] for n in names], float)
+    hi = np.array([table.get(n, default)[1] for n in names], float)
+    return lo, hi
+
+
+def _scale(names, user, guess, lo, hi):
+    """Characteristic magnitude per row: the user's, else max |guess|, else max finite |bound|, else 1."""
+    out = []
+    for i, n in enumerate(names):
+        if n in user:
+            out.append(float(user[n]))
+            continue
+        g = float(np.max(np.abs(guess[i]))) if guess.size else 0.0
+        b = max((abs(v) for v in (lo[i], hi[i]) if np.isfinite(v)), default=0.0)
+        out.append(g if g > 1e-8 else (b if b > 1e-8 else 1.0))
+    return np.array(out)
+
+
+def _guess_rows(phase: Phase, names, table, bounds, t):
+    """Guess histories at times ``t``: interpolated from the guess, else linear between the boundary
+    values, else the middle of the bounds (0 where unbounded)."""
+    g = phase.guess
+    rows = []
+    for n in names:
+        if n in table:
+            rows.append(np.interp(t, g.time, np.asarray(table[n], float)))
+            continue
+        lo, hi = bounds.get(n, (-np.inf, np.inf))
+        mid = 0.5 * (lo + hi) if np.isfinite(lo) and np.isfinite(hi) else 0.0
+        a, b = (_fixed(phase.initial.get(n), mid), _fixed(phase.final.get(n), mid))
+        rows.append(a + (b - a) * (t - t[0]) / max(t[-1] - t[0], 1e-12))
+    return np.array(rows).reshape(len(names), t.size)
+
+
+def _fixed(value, default):
+    if value is None:
+        return default
+    if np.ndim(value) == 0:
+        return float(value)
+    lo, hi = value
+    return 0.5 * (lo + hi) if np.isfinite(lo) and np.isfinite(hi) else default
+
+
+def _ode_function(phase: Phase, parameter_names):
+    """The phase's dynamics as one CasADi function (x, u, p) → (ẋ, outputs), and the output names."""
+    x = ca.SX.sym("x", len(phase.states))
+    u = ca.SX.sym("u", len(phase.controls))
+    p = ca.SX.sym("p", len(parameter_names))
+    xd = {n: x[i] for i, n in enumerate(phase.states)}
+    ud = {n: u[i] for i, n in enumerate(phase.controls)}
+    pd = {n: p[i] for i, n in enumerate(parameter_names)}
+    deriv, outputs = phase.ode(xd, ud, pd)
+    if len(deriv) != len(phase.states):
+        raise ValueError(f"phase {phase.name}: the ode returned {len(deriv)} derivatives for {phase.states}")
+    names = tuple(outputs)
+    outs = ca.vertcat(*[outputs[k] for k in names]) if names else ca.SX(0, 1)
+    return ca.Function(f"ode_{phase.name}", [x, u, p], [ca.vertcat(*deriv), outs]), names
+
+
+class _PhaseBlock:
+    """A phase's variables and the expressions the transcription builds from them."""
+
+    def __init__(self, nlp: _NLP, phase: Phase, method: str, params, parameter_names) -> None:
+        self.phase, self.method = phase, method
+        n = phase.intervals
+        self.tau = np.linspace(0.0, 1.0, n + 1)
+        self.tau_mid = 0.5 * (self.tau[:-1] + self.tau[1:])
+        g = phase.guess
+        span = float(g.time[-1] - g.time[0])
+        dur = float(np.clip(span, *phase.duration))
+        t_guess = g.time[0] + self.tau * span
+        t_mid = g.time[0] + self.tau_mid * span
+        nm = phase.name
+        self.t0 = self._time_variable(nlp, phase, float(g.time[0]))
+        self.duration = nlp.variable(f"{nm}.duration", [[dur]], phase.duration[0], phase.duration[1], dur)
+        sb = {**phase.state_bounds}
+        xs, us = phase.states, phase.controls
+        x_g = _guess_rows(phase, xs, g.states, sb, t_guess)
+        u_g = _guess_rows(phase, us, g.controls, phase.control_bounds, t_guess)
+        x_lo, x_hi = _bounds(sb, xs)
+        u_lo, u_hi = _bounds(phase.control_bounds, us)
+        self.x_scale = _scale(xs, phase.scales, x_g, x_lo, x_hi)
+        self.u_scale = _scale(us, phase.scales, u_g, u_lo, u_hi)
+        self.X = nlp.variable(f"{nm}.x", x_g, x_lo[:, None], x_hi[:, None], self.x_scale)
+        self.U = nlp.variable(f"{nm}.u", u_g, u_lo[:, None], u_hi[:, None], self.u_scale)
+        self.Xm = self.Um = None
+        if method == "hermite-simpson":
+            xm_g = _guess_rows(phase, xs, g.states, sb, t_mid)
+            um_g = _guess_rows(phase, us, g.controls, phase.control_bounds, t_mid)
+            self.Xm = nlp.variable(f"{nm}.xm", xm_g, x_lo[:, None], x_hi[:, None], self.x_scale)
+            self.Um = nlp.variable(f"{nm}.um", um_g, u_lo[:, None], u_hi[:, None], self.u_scale)
+        self.f, self.output_names = _ode_function(phase, parameter_names)
+        self.P = params
+        self.F, self.O = self._evaluate(self.X, self.U, n + 1)
+        self.Fm = self.Om = None
+        if self.Xm is not None:
+            self.Fm, self.Om = self._evaluate(self.Xm, self.Um, n)
+
+    @staticmethod
+    def _time_variable(nlp: _NLP, phase: Phase, guess: float):
+        t0 = phase.initial_time
+        if np.ndim(t0) == 0:
+            return ca.MX(float(t0))
+        scale = max(abs(guess), 1.0)
+        return nlp.variable(f"{phase.name}.t0", [[guess]], t0[0], t0[1], scale)
+
+    def _evaluate(self, X, U, count):
+        p = ca.repmat(self.P, 1, count) if self.P.shape[0] else ca.MX(0, count)
+        return self.f.map(count)(X, U, p)
+
+    def defects(self, nlp: _NLP) -> None:
+        """The collocation equations, divided by the states' scales."""
+        h = self.duration / self.phase.intervals
+        s = ca.DM(self.x_scale)
+        X, F = self.X, self.F
+        dx = X[:, 1:] - X[:, :-1]
+        if self.method == "trapezoid":
+            d = dx - h / 2 * (F[:, :-1] + F[:, 1:])
+        else:
+            mid = self.Xm - 0.5 * (X[:, :-1] + X[:, 1:]) - h / 8 * (F[:, :-1] - F[:, 1:])
+            nlp.constraint(f"{self.phase.name}.midpoint", mid / ca.repmat(s, 1, mid.shape[1]), 0.0, 0.0)
+            d = dx - h / 6 * (F[:, :-1] + 4 * self.Fm + F[:, 1:])
+        nlp.constraint(f"{self.phase.name}.defect", d / ca.repmat(s, 1, d.shape[1]), 0.0, 0.0)
+
+    def ordered(self, nodes, mids):
+        """Node and midpoint columns interleaved in time order."""
+        if mids is None:
+            return nodes
+        n = mids.shape[1]
+        cols = []
+        for k in range(n):
+            cols += [nodes[:, k], mids[:, k]]
+        return ca.horzcat(*cols, nodes[:, n])
+
+    def taus(self) -> np.ndarray:
+        if self.Xm is None:
+            return self.tau
+        return np.sort(np.concatenate([self.tau, self.tau_mid]))
+
+    def path_constraints(self, nlp: _NLP) -> None:
+        """Path bounds on outputs at every collocation point, scaled by their limits."""
+        O = self.ordered(self.O, self.Om)
+        for name, (lo, hi) in self.phase.path.items():
+            if name not in self.output_names:
+                raise ValueError(f"phase {self.phase.name}: path constraint on unknown output {name!r}")
+            i = self.output_names.index(name)
+            s = self.phase.scales.get(name) or max((abs(v) for v in (lo, hi) if np.isfinite(v)), default=1.0)
+            nlp.constraint(f"{self.phase.name}.path.{name}", O[i, :] / s, lo / s, hi / s)
+
+    def rate_limits(self, nlp: _NLP) -> None:
+        """|u_{j+1} − u_j| ≤ limit · Δt between consecutive collocation points (linear in T)."""
+        U = self.ordered(self.U, self.Um)
+        dtau = np.diff(self.taus())
+        for name, limit in self.phase.rate_limits.items():
+            i = self.phase.controls.index(name)
+            du = (U[i, 1:] - U[i, :-1]) / self.u_scale[i]
+            room = limit * self.duration * ca.DM(dtau).T / self.u_scale[i]
+            nlp.constraint(f"{self.phase.name}.rate.{name}.up", du - room, -np.inf, 0.0)
+            nlp.constraint(f"{self.phase.name}.rate.{name}.down", du + room, 0.0, np.inf)
+
+    def boundary(self, nlp: _NLP) -> None:
+        for key, table, col in (("initial", self.phase.initial, 0), ("final", self.phase.final, -1)):
+            for name, value in table.items():
+                i = self.phase.states.index(name)
+                lo, hi = (value, value) if np.ndim(value) == 0 else value
+                s = self.x_scale[i]
+                nlp.constraint(f"{self.phase.name}.{key}.{name}", self.X[i, col] / s, lo / s, hi / s)
+
+    def integral(self, output: str):
+        """∫ output dt by the transcription's quadrature (trapezoid or Simpson)."""
+        i = self.output_names.index(output)
+        o, h = self.O[i, :], self.duration / self.phase.intervals
+        if self.method == "trapezoid":
+            return h / 2 * ca.sum2(o[:-1] + o[1:])
+        return h / 6 * ca.sum2(o[:-1] + 4 * self.Om[i, :] + o[1:])
+
+    def ends(self):
+        s = self.phase.states
+        return {n: self.X[i, 0] for i, n in enumerate(s)}, {n: self.X[i, -1] for i, n in enumerate(s)}
+
+    def history(self):
+        """Expressions of (t0, T, states, controls, outputs) at all collocation points."""
+        return [self.t0, self.duration, self.ordered(self.X, self.Xm), self.ordered(self.U, self.Um),
+                self.ordered(self.O, self.Om)]  # fmt: skip

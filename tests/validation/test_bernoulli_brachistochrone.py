@@ -1,0 +1,64 @@
+"""Johann Bernoulli's brachistochrone (Acta Eruditorum, 1696; the cycloid): the minimum time of descent
+from rest at (0, 10 m) to (10 m, 5 m) under g = 9.80665 m/s^2, through the collocation machinery
+(the same transcription, scaling and IPOPT path as the entry problems).
+
+Closed form: the cycloid x = R(φ − sin φ), drop = R(1 − cos φ) through the end point, so
+(φ_f − sin φ_f)/(1 − cos φ_f) = Δx/Δy fixes φ_f, R = Δy/(1 − cos φ_f) and t_f = φ_f √(R/g) =
+1.801 s. Tolerance 1e-4 relative: Hermite–Simpson is 4th order, 40 intervals put its error near 1e-7;
+the trapezoidal rule (2nd order) at 80 intervals is held to 1e-3.
+"""
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+from reentry.mdo.collocation import Guess, Phase, Problem, SolverOptions, minimize_time, solve
+
+G = 9.80665
+DX, DY = 10.0, 5.0
+
+
+def closed_form_time() -> float:
+    phi = brentq(lambda p: (p - np.sin(p)) / (1 - np.cos(p)) - DX / DY, 1e-3, 2 * np.pi - 1e-3)
+    radius = DY / (1 - np.cos(phi))
+    return phi * np.sqrt(radius / G)
+
+
+def ode(x, u, p):
+    import casadi as ca
+
+    v, th = x["v"], u["theta"]
+    return (v * ca.sin(th), -v * ca.cos(th), G * ca.cos(th)), {"speed": v}
+
+
+def problem(intervals: int) -> Problem:
+    phase = Phase(
+        name="descent",
+        states=("x", "y", "v"),
+        controls=("theta",),
+        ode=ode,
+        duration=(0.5, 10.0),
+        guess=Guess(
+            np.array([0.0, 2.0]),
+            {"x": np.array([0.0, DX]), "y": np.array([10.0, 10.0 - DY])},
+            {"theta": np.array([0.1, 1.7])},
+        ),  # fmt: skip
+        initial={"x": 0.0, "y": 10.0, "v": 0.0},
+        final={"x": DX, "y": 10.0 - DY},
+        control_bounds={"theta": (0.0, np.pi)},
+        state_bounds={"v": (0.0, 100.0)},
+        intervals=intervals,
+    )
+    return Problem((phase,), minimize_time("descent"))
+
+
+def test_brachistochrone_hermite_simpson_closed_form():
+    res = solve(problem(40), SolverOptions("hermite-simpson"))
+    assert res.success, res.message
+    assert res.phase("descent").duration == pytest.approx(closed_form_time(), rel=1e-4)
+
+
+def test_brachistochrone_trapezoid_closed_form():
+    res = solve(problem(80), SolverOptions("trapezoid"))
+    assert res.success, res.message
+    assert res.phase("descent").duration == pytest.approx(closed_form_time(), rel=1e-3)
