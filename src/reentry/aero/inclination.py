@@ -28,19 +28,27 @@ FloatArray = NDArray[np.float64]
 CHUNK_ELEMENTS = 4_000_000  # conditions x panels per chunk
 
 
+def flow_through_mask(mesh: Mesh, model: PressureModel) -> NDArray[np.bool_]:
+    """Panels of the model's flow-through faces (intake and nozzle-exit planes), shape (n_panels,)."""
+    if not model.flow_through_tags:
+        return np.zeros(mesh.n_panels, bool)
+    return np.isin(mesh.tags, list(model.flow_through_tags))
+
+
 def _method_groups(
     mesh: Mesh, model: PressureModel
 ) -> tuple[list[tuple[str, str, NDArray[np.intp]]], NDArray[np.intp]]:
-    """Panel index groups sharing (compression, expansion), and the base panels."""
+    """Panel index groups sharing (compression, expansion), and the base panels; flow-through panels
+    are in neither (no pressure: they drop out of every method pair's sums)."""
     base = (
         np.nonzero(np.isin(mesh.tags, list(model.base_tags)))[0] if model.base_tags else np.array([], np.intp)
     )
     groups: dict[tuple[str, str], list[int]] = {}
-    is_base = np.zeros(mesh.n_panels, bool)
-    is_base[base] = True
+    skip = flow_through_mask(mesh, model)
+    skip[base] = True
     for tid, tag in enumerate(mesh.tag_names):
         m = model.methods_for(tag)
-        idx = np.nonzero((mesh.tag_ids == tid) & ~is_base)[0]
+        idx = np.nonzero((mesh.tag_ids == tid) & ~skip)[0]
         if idx.size:
             groups.setdefault((m.compression, m.expansion), []).extend(idx.tolist())
     return [(c, e, np.asarray(sorted(i), dtype=np.intp)) for (c, e), i in groups.items()], base
@@ -156,11 +164,11 @@ def pressure_sums(
 def pressure_coefficients(
     mesh: Mesh, conditions: FlightConditions, model: PressureModel | None = None
 ) -> FloatArray:
-    """C_p of every panel for every condition, shape (n_cond, n_panels)."""
+    """C_p of every panel for every condition, shape (n_cond, n_panels); 0 on flow-through faces."""
     model = model or PressureModel()
     d = conditions.flow_directions()
     delta = np.arcsin(np.clip(-(d @ mesh.normals.T), -1.0, 1.0))  # impact angle, + windward
-    cp = np.empty_like(delta)
+    cp = np.zeros_like(delta)  # flow-through panels stay at freestream pressure
     groups, base = _method_groups(mesh, model)
     for comp, expn, idx in groups:
         cp[:, idx] = panel_cp(comp, expn, conditions.mach, delta[:, idx], model.gamma, model.cp_max_gamma)
@@ -208,22 +216,25 @@ def inclination_coefficients(
             cp = pressure_coefficients(mesh, cond, model)
             out[sl] = -(cp @ basis)
             out[sl] += _friction_part(
-                mesh, cond, cp, r, friction, air.pressure[sl], air.temperature[sl], model.gamma, ref
+                mesh, cond, cp, r, friction, air.pressure[sl], air.temperature[sl], model, ref
             )
     return AeroCoefficients.from_body(conditions, body_axes(out, ref), ref)
 
 
-def _friction_part(mesh, cond, cp, r, friction, pressure, temperature, gamma, ref) -> FloatArray:
-    """Σ τ_w/q A t and Σ r × (τ_w/q A t), shape (n, 6); t = unit projection of the flow on the panel."""
+def _friction_part(mesh, cond, cp, r, friction, pressure, temperature, model, ref) -> FloatArray:
+    """Σ τ_w/q A t and Σ r × (τ_w/q A t), shape (n, 6); t = unit projection of the flow on the panel.
+    Flow-through faces are no wall: no shear, and no stagnation point."""
     d = cond.flow_directions()  # (n, 3)
     nrm = mesh.normals
     dn = d @ nrm.T  # (n, M)
     windward = dn < 0.0
-    stag = np.argmin(dn, axis=1)  # most windward panel per condition
+    opening = flow_through_mask(mesh, model)
+    stag = np.argmin(np.where(opening[None, :], np.inf, dn), axis=1)  # most windward wall panel
     c = mesh.centroids
     x = np.linalg.norm(c[None, :, :] - c[stag][:, None, :], axis=2)
     x = np.maximum(x, 0.01 * ref.length)
-    tau = wall_shear(cp, windward, x, cond.mach, pressure, temperature, friction, gamma)
+    tau = wall_shear(cp, windward, x, cond.mach, pressure, temperature, friction, model.gamma)
+    tau[:, opening] = 0.0
     tlen = np.sqrt(np.maximum(1.0 - dn**2, 0.0))
     f = np.where(tlen > 1e-9, tau * mesh.areas[None, :] / np.where(tlen > 1e-9, tlen, 1.0), 0.0)
     # t = (d − (d·n) n)/|...|: Σ f t = d Σ f − Σ (f dn) n ; Σ r × f t = (Σ f r) × d − Σ (f dn) (r × n)

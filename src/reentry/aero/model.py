@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from reentry.aero.names import COMPRESSION_METHODS as COMPRESSION
 from reentry.aero.names import EXPANSION_METHODS as EXPANSION
@@ -57,10 +57,15 @@ class FrictionModel:
 
 @dataclass(frozen=True)
 class PressureModel:
-    """Methods per tag (others use ``default``), base treatment, gas.
+    """Methods per tag (others use ``default``), base treatment, flow-through faces, gas.
 
     base_tags: panels whose pressure is the empirical base pressure (001 eq. 1) whatever their
-    inclination; cp_max_gamma: effective γ for C_p,max of modified Newtonian (default: γ).
+    inclination; cp_max_gamma: effective γ for C_p,max of modified Newtonian (default: γ);
+    flow_through_tags: faces that are not walls but the openings of an internal stream tube (engine
+    intake and nozzle-exit planes): they carry neither pressure nor friction in the external
+    aerodynamics (C_p = 0, freestream pressure, which a closed mesh integrates to no force), the captured
+    stream's momentum belonging to the propulsion model's net thrust (001 §II.C counts the engines in their
+    box-shaped casing; the intake's internal flow is the PCTJ's).
     """
 
     default: SurfaceMethods = SurfaceMethods()
@@ -68,6 +73,14 @@ class PressureModel:
     base_tags: tuple[str, ...] = ("base",)
     gamma: float = 1.4
     cp_max_gamma: float | None = None
+    flow_through_tags: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        both = set(self.base_tags) & set(self.flow_through_tags)
+        if both:
+            raise InputError(
+                "flow_through_tags", f"tags {sorted(both)} cannot be both base and flow-through faces"
+            )
 
     def methods_for(self, tag: str) -> SurfaceMethods:
         return self.per_tag.get(tag, self.default)
@@ -80,12 +93,8 @@ class PressureModel:
         def change(m: SurfaceMethods) -> SurfaceMethods:
             return SurfaceMethods(compression or m.compression, expansion or m.expansion)
 
-        return PressureModel(
-            change(self.default),
-            {k: change(v) for k, v in self.per_tag.items()},
-            self.base_tags,
-            self.gamma,
-            self.cp_max_gamma,
+        return replace(
+            self, default=change(self.default), per_tag={k: change(v) for k, v in self.per_tag.items()}
         )
 
 

@@ -33,7 +33,7 @@ from reentry.config.schema import (
     VehicleSpec,
 )
 from reentry.corridor.setup import CorridorLimits
-from reentry.errors import InputError
+from reentry.errors import InputError, MeshError
 from reentry.geometry.families import ReferenceOverride, get_family
 from reentry.geometry.mesh import Reference
 from reentry.mass import get_mass_model
@@ -98,7 +98,14 @@ def pressure_models(spec: AeroSpec) -> tuple[PressureModel, FrictionModel | None
     for tag, m in spec.tags.items():
         start = per_tag.get(tag, default)
         per_tag[tag] = SurfaceMethods(m.compression or start.compression, m.expansion or start.expansion)
-    model = PressureModel(default, per_tag, tuple(spec.base_tags), spec.gamma, spec.effective_gamma)
+    model = PressureModel(
+        default,
+        per_tag,
+        tuple(spec.base_tags),
+        spec.gamma,
+        spec.effective_gamma,
+        tuple(spec.flow_through_tags),
+    )
     friction = FrictionModel(spec.wall_temperature_K, spec.transition_reynolds) if spec.friction else None
     return model, friction
 
@@ -181,6 +188,19 @@ def vehicle_design(
         table = read_aero_table(Path(base_dir) / v.aero_table_file, source)
         ref = Reference(v.reference_area_m2, v.reference_length_m or math.sqrt(v.reference_area_m2))
         return VehicleDesign(v.name, "", {}, v.mass_kg, ref, v.nose_radius_m, table)
+    if v.mesh_file:
+        if overrides:
+            raise CaseFileError(
+                source, "vehicle.mesh_file", "a mesh-file vehicle has no family parameters to --set"
+            )
+        rotation = tuple(deg2rad(a) for a in v.mesh_rotation_deg)
+        try:
+            mesh = vehicle_from_file(Path(base_dir) / v.mesh_file, v.mesh_units, rotation)
+        except MeshError as exc:
+            raise CaseFileError(source, "vehicle.mesh_file", exc.message) from None
+        point = tuple(v.moment_reference_m or (0.0, 0.0, 0.0))
+        ref = Reference(v.reference_area_m2, v.reference_length_m, point)
+        return VehicleDesign(v.name, v.family, {}, v.mass_kg, ref, v.nose_radius_m, None, mesh)
     params = {**v.parameters, **(overrides or {})}
     return VehicleDesign(v.name, v.family, params, v.mass_kg, reference(v), v.nose_radius_m)
 

@@ -24,6 +24,7 @@ from reentry.aero.names import (
     REGIMES,
 )
 from reentry.geometry.families import FAMILY_NAMES as FAMILIES
+from reentry.geometry.io import MESH_FAMILY, MESH_UNITS
 from reentry.planet.earth import GravityModel
 from reentry.thermal.names import (
     CONDUCTION_SCHEMES,
@@ -255,6 +256,10 @@ class AeroSpec(_Model):
     )
     tags: dict[str, TagMethodsSpec] = Field(default_factory=dict, description="methods per panel tag")
     base_tags: list[str] = Field(["base"], description="tags given the base pressure of 001 eq. (1)")
+    flow_through_tags: list[str] = Field(
+        default_factory=list,
+        description="engine intake/exit faces left out of the external pressure and friction (flow-through)",
+    )
     gamma: float = Field(1.4, gt=1.0, le=1.7, description="ratio of specific heats, 1..1.7")
     effective_gamma: float | None = Field(
         None, gt=1.0, le=1.7, description="γ for C_p,max (modified Newtonian)"
@@ -296,7 +301,9 @@ class VehicleSpec(_Model):
     """
 
     name: str = Field(min_length=1, description="vehicle name")
-    family: Literal[FAMILIES] = Field(description="vehicle family, one of " + ", ".join(FAMILIES))
+    family: Literal[(*FAMILIES, MESH_FAMILY)] = Field(
+        description="vehicle family, one of " + ", ".join(FAMILIES) + f", or {MESH_FAMILY!r} with mesh_file"
+    )
     parameters: dict[str, bool | int | float] = Field(
         default_factory=dict, description="family parameters (SI, _deg)"
     )
@@ -316,6 +323,27 @@ class VehicleSpec(_Model):
         None,
         description="CSV with columns mach, alpha_deg, CL, CD (instead of the mesh), relative to the file",
     )
+    mesh_file: str | None = Field(
+        None, description="family 'mesh': the vehicle's closed surface (STL, OBJ, Cart3D .tri, VTU), relative"
+    )
+    mesh_units: Literal[tuple(MESH_UNITS)] = Field(
+        "m", description="length unit of the mesh file: m, cm, mm, ft, in"
+    )
+    mesh_rotation_deg: tuple[float, float, float] = Field(
+        (0.0, 0.0, 0.0),
+        description="rotation about x, y, z [deg] (in that order) from the file's axes to the body axes "
+        "(x aft from the nose, y right, z up)",
+    )
+
+    @model_validator(mode="after")
+    def _mesh_family(self) -> VehicleSpec:
+        if (self.family == MESH_FAMILY) != (self.mesh_file is not None):
+            raise ValueError(f"family = {MESH_FAMILY!r} and mesh_file go together (one needs the other)")
+        if self.family == MESH_FAMILY and (self.reference_area_m2 is None or self.reference_length_m is None):
+            raise ValueError("a mesh-file vehicle needs reference_area_m2 and reference_length_m")
+        if self.family == MESH_FAMILY and self.parameters:
+            raise ValueError("a mesh-file vehicle has no family parameters")
+        return self
 
     @field_validator("parameters")
     @classmethod
