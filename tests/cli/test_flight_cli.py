@@ -114,3 +114,21 @@ def test_bad_flight_cases_exit_2(tmp_path, capsys, text, fragment):
     assert main(["simulate", str(case)]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and fragment in err
+
+
+def test_montecarlo_without_dispersions_is_refused(capsys):
+    """entry_003_guided has no [mission.dispersions]: n identical flights are refused, one line."""
+    assert main(["montecarlo", str(CASES / "entry_003_guided.toml"), "-n", "5"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "mission.dispersions" in err and "identical" in err
+
+
+def test_simulate_and_montecarlo_print_tables_with_units(capsys):
+    """The human output is a table with units in the row labels, no Python dict or list."""
+    assert main(["simulate", str(CASES / "entry_002_alpha90.toml")]) == 0
+    out = capsys.readouterr().out
+    assert "peak heat flux [W/m²]" in out and "final altitude [m]" in out
+    assert "{" not in out and "[None" not in out
+    assert main(["montecarlo", str(CASES / "entry_003_rescue.toml"), "-n", "8"]) == 0
+    out = capsys.readouterr().out
+    assert "peak load factor [g]" in out and "99 %" in out and "{" not in out

@@ -93,7 +93,16 @@ def run_simulation(
 def run_monte_carlo(
     case: CaseFile, base_dir: str | Path, n: int, seed: int, source: str = "<case>"
 ) -> MonteCarloResult:
-    """``n`` dispersed flights of the case (its ``[mission.dispersions]``), RK4 at the case's step."""
+    """``n`` dispersed flights of the case (its ``[mission.dispersions]``), RK4 at the case's step; a case
+    with no dispersion is refused (its ``n`` flights would be one flight ``n`` times)."""
+    need_flight(case, source)
+    if not any(case.mission.dispersions.model_dump().values()):
+        raise CaseFileError(
+            source,
+            "mission.dispersions",
+            "no dispersion given (every sigma is 0): the runs would be identical flights; add a "
+            "[mission.dispersions] table, or fly the case once with reentry simulate",
+        )
     _, _, fi = flight_setup(case, base_dir, source)
     if fi.options.planar:
         raise CaseFileError(source, "mission.integration.planar", "Monte Carlo runs the 3DoF equations only")

@@ -6,7 +6,16 @@ import argparse
 import json
 from pathlib import Path
 
-from reentry.cli.common import UserError, add_set, load, parse_overrides
+from reentry.cli.common import (
+    UserError,
+    add_set,
+    label,
+    load,
+    number,
+    parse_overrides,
+    print_pairs,
+    print_table,
+)
 
 
 def register(sub) -> None:
@@ -47,20 +56,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(summary, indent=2))
         return 0
-    print(f"{case.mission.name}: stopped on {summary['stop_reason']} after {summary['flight_time_s']:.1f} s")
-    for k in (
-        "peak_load_factor_g",
-        "peak_dynamic_pressure_Pa",
-        "peak_heat_flux_W_m2",
-        "downrange_m",
-        "crossrange_m",
-        "final_altitude_m",
-        "final_speed_m_s",
-    ):
-        print(f"  {k}: {summary[k]:.6g}")
-    for k in ("output", "plots"):
-        if k in summary:
-            print(f"  {k}: {summary[k]}")
+    print_pairs(f"{case.mission.name}: stopped on {summary['stop_reason']}", summary)
     return 0
 
 
@@ -81,9 +77,19 @@ def _cmd_montecarlo(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(stats, indent=2))
         return 0
-    for k, v in stats.items():
-        if isinstance(v, dict) and "mean" in v:
-            print(f"{k}: mean {v['mean']:.6g}, std {v['std']:.3g}, 1% {v['p01']:.6g}, 99% {v['p99']:.6g}")
-        else:
-            print(f"{k}: {v}")
+    _print_statistics(f"{case.mission.name}: {args.n} dispersed entries (seed {args.seed})", stats)
     return 0
+
+
+def _print_statistics(title: str, stats: dict) -> None:
+    """The Monte Carlo statistics as one table (an output per row, with its unit), then the stop reasons."""
+    rows = [
+        [label(k), *(number(v[s]) for s in ("mean", "std", "p01", "p50", "p99"))]
+        for k, v in stats.items()
+        if isinstance(v, dict) and "mean" in v
+    ]
+    print_table(title, ["output", "mean", "σ", "1 %", "50 %", "99 %"], rows)
+    reasons = ", ".join(f"{k} ({n})" for k, n in stats["stop_reasons"].items())
+    print(f"stop reasons: {reasons}")
+    if "plot" in stats:
+        print(f"plot: {stats['plot']}")
