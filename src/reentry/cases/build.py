@@ -35,6 +35,7 @@ from reentry.config.schema import (
 from reentry.corridor.setup import CorridorLimits
 from reentry.errors import InputError, MeshError
 from reentry.geometry.families import ReferenceOverride, get_family
+from reentry.geometry.io import vehicle_from_file
 from reentry.geometry.mesh import Reference
 from reentry.mass import get_mass_model
 from reentry.mdo import AeroOptions, EvaluationOptions, GuidanceDesign, Mission, VehicleDesign

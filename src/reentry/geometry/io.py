@@ -25,6 +25,37 @@ from reentry.geometry.mesh import Mesh, MeshError, merge
 FORMATS = ("stl", "obj", "tri", "vtu")
 
 
+#: the family name of a vehicle given by its own mesh file
+MESH_FAMILY = "mesh"
+#: length units a mesh file may be in, and their size [m]
+MESH_UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001, "ft": 0.3048, "in": 0.0254}
+
+
+def vehicle_from_file(
+    path: str | Path, units: str = "m", rotation: tuple[float, float, float] = (0.0, 0.0, 0.0)
+) -> Mesh:
+    """A user's vehicle surface from a mesh file, in metres and body axes (``rotation`` [rad] about x, y, z
+    in that order), checked: closed, consistently oriented and pointing outward — an open, inverted or
+    half-inverted surface is refused with the count of its bad edges (inclination methods on a
+    half-inverted mesh give silently wrong coefficients)."""
+    if units not in MESH_UNITS:
+        raise MeshError(f"unknown mesh unit {units!r}; known: {', '.join(MESH_UNITS)}")
+    mesh = read_mesh(path)
+    if MESH_UNITS[units] != 1.0:
+        mesh = mesh.scaled(MESH_UNITS[units])
+    for axis, angle in enumerate(rotation):
+        if angle:
+            c, s_ = np.cos(angle), np.sin(angle)
+            r = np.eye(3)
+            i, j = [k for k in range(3) if k != axis]
+            r[i, i], r[i, j], r[j, i], r[j, j] = c, -s_, s_, c
+            mesh = mesh.rotated(r)
+    try:
+        return mesh.checked(require_closed=True, degenerate="drop", orient="refuse")
+    except MeshError as exc:
+        raise MeshError(f"{path}: {exc}") from None
+
+
 def _format(path: Path, fmt: str | None) -> str:
     f = (fmt or path.suffix.lstrip(".")).lower()
     if f not in FORMATS:
@@ -101,8 +132,30 @@ def _write_stl(mesh: Mesh, path: Path, binary: bool) -> None:
     path.write_text("".join(parts))
 
 
+def _check_stl(path: Path) -> None:
+    """Refuse a file that is neither a binary STL (80-byte header, triangle count, 50 bytes a triangle)
+    nor an ASCII one (``solid`` … ``facet``), before a parser guesses at it."""
+    size = path.stat().st_size
+    with path.open("rb") as fh:
+        head = fh.read(512)
+    if size >= 84:
+        count = int.from_bytes(head[80:84], "little") if len(head) >= 84 else -1
+        if size == 84 + 50 * count:
+            return
+    text = head.lstrip()
+    if text[:5].lower() == b"solid" and (b"facet" in head or size < 512):
+        try:
+            head.decode("ascii")
+            return
+        except UnicodeDecodeError:
+            pass
+    raise MeshError(f"{path}: not an STL file (neither binary STL nor ASCII 'solid … facet')")
+
+
 def _read_stl(path: Path) -> Mesh:
     import trimesh
+
+    _check_stl(path)
 
     loaded = trimesh.load(str(path), file_type="stl", process=False, force=None)
     if isinstance(loaded, trimesh.Scene):

@@ -93,6 +93,20 @@ def vehicle_from_mesh(
     )  # fmt: skip
 
 
+def mesh_quantities(mesh: Mesh) -> GeometryQuantities:
+    """The geometric quantities a bare mesh gives (no family: no nose or leading-edge radius)."""
+    base = mesh.area_of("base") if "base" in mesh.tag_names else 0.0
+    bb = mesh.bounding_box
+    return GeometryQuantities(
+        None,
+        None,
+        float(base),
+        float(mesh.planform_area),
+        float(mesh.wetted_area),
+        float(bb[1, 0] - bb[0, 0]),
+    )
+
+
 def table_vehicle(
     name: str, reference: Reference, mass: float | None = None, nose_radius: float | None = None
 ) -> Vehicle:

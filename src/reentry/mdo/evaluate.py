@@ -12,8 +12,8 @@ from reentry.corridor.boundaries import Corridor
 from reentry.corridor.setup import CorridorLimits
 from reentry.errors import ParameterError
 from reentry.geometry.families import ReferenceOverride, get_family
-from reentry.geometry.mesh import Reference
-from reentry.geometry.vehicle import Vehicle, table_vehicle, vehicle_from_mesh
+from reentry.geometry.mesh import Mesh, Reference
+from reentry.geometry.vehicle import Vehicle, mesh_quantities, table_vehicle, vehicle_from_mesh
 from reentry.mass import MassBreakdown, MassItem, vehicle_mass
 from reentry.mdo.chain import (
     AeroOptions,
@@ -52,12 +52,17 @@ class VehicleDesign:
     reference: ReferenceOverride | Reference | None = None
     nose_radius: float | None = None
     aero_table: TableAero | None = None
+    mesh: Mesh | None = None
 
     def with_parameters(self, **values: float) -> VehicleDesign:
         """The same design with some family parameters changed (a design-variable update)."""
+        if self.mesh is not None:
+            raise ParameterError(
+                next(iter(values), "parameters"), "a mesh-file vehicle has no family parameters"
+            )
         return VehicleDesign(
             self.name, self.family, {**self.parameters, **values}, self.mass, self.reference,
-            self.nose_radius, self.aero_table,
+            self.nose_radius, self.aero_table, self.mesh,
         )  # fmt: skip
 
 
@@ -121,6 +126,14 @@ def build_vehicle(design: VehicleDesign) -> Vehicle:
         if design.reference is None:
             raise ParameterError("reference_area_m2", "a table vehicle needs its reference area")
         return table_vehicle(design.name, design.reference, design.mass, design.nose_radius)
+    if design.mesh is not None:
+        if design.reference is None:
+            raise ParameterError("reference_area_m2", "a mesh-file vehicle needs its reference quantities")
+        ref = design.reference if isinstance(design.reference, Reference) else design.reference.applied(None)
+        mesh = design.mesh.with_reference(ref)
+        return vehicle_from_mesh(
+            design.name, design.family, {}, mesh, mesh_quantities(mesh), design.mass, design.nose_radius
+        )
     family = get_family(design.family)
     params = family.parse(design.parameters)
     mesh = family.build(params)
