@@ -124,6 +124,8 @@ def evaluate_mesh(
 
 @dataclass(frozen=True)
 class _Job:
+    """One database build's inputs, sent to the pool workers."""
+
     builder: Callable[[dict[str, float]], Mesh]
     grid: Grid
     model: PressureModel
@@ -152,20 +154,6 @@ class FamilyBuilder:
         """The mesh with the fixed parts and the parts of ``groups`` only (see ``Family.partial``)."""
         mesh = get_family(self.name).partial({**self.parameters, **controls}, groups)
         return mesh if self.reference is None else mesh.with_reference(self.reference)
-
-
-@dataclass(frozen=True)
-class _Job:
-    builder: Callable[[dict[str, float]], Mesh]
-    grid: Grid
-    model: PressureModel
-    friction: FrictionModel | None
-    reference: Reference | None
-    regimes: object = None
-
-
-def _run_combo(job: _Job, combo: dict[str, float]) -> dict[str, FloatArray]:
-    return evaluate_mesh(job.builder(combo), job.grid, job.model, job.friction, job.reference, job.regimes)
 
 
 def _progress(enabled: bool, per_item: int):
