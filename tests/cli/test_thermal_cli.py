@@ -143,3 +143,31 @@ def test_heating_with_fay_riddell_runs_above_003(tmp_path, capsys):
     assert main(["heating", str(bad)]) == 2
     err = capsys.readouterr().err
     assert "stagnation_correlation" in err and len(err.strip().splitlines()) == 1
+
+
+def test_corridor_fraction_case_fraction_csv_and_closed_range(tmp_path, capsys):
+    """--fraction moves the reference drag in the JSON (not only the picture), the case's
+    reference_corridor_fraction is the default, --csv exports the reference drag, and the closed range
+    printed is where the band is empty (003 rescue: about 5.7–6.6 km/s), not the whole speed grid."""
+    out = {}
+    for f in ("0.5", "0.9"):
+        assert main(["corridor", str(CASE), "--json", "--fraction", f]) == 0
+        out[f] = json.loads(capsys.readouterr().out)
+    assert out["0.5"]["reference_fraction"] == 0.5 and out["0.5"]["reference_fraction_from"] == "--fraction"
+    assert out["0.5"]["reference_drag_range_m_s2"] != out["0.9"]["reference_drag_range_m_s2"]
+    (lo, hi), v = out["0.5"]["closed_speed_ranges_m_s"][0], out["0.5"]["speed_range_m_s"]
+    assert v[0] < lo < hi < v[1] and 5000.0 < lo < hi < 7000.0
+    guided = tmp_path / "guided.toml"
+    guided.write_text((ROOT / "examples/cases/entry_003_guided.toml").read_text())
+    csv_path = tmp_path / "ref.csv"
+    assert main(["corridor", str(guided), "--csv", str(csv_path)]) == 0
+    text = capsys.readouterr().out
+    assert "reference_corridor_fraction" in text and "open" in text
+    import numpy as np
+
+    t = np.genfromtxt(csv_path, delimiter=",", names=True)
+    ok = t["feasible"] == 1
+    a, b, r = t["glide_drag_m_s2"][ok], t["limit_drag_m_s2"][ok], t["reference_drag_m_s2"][ok]
+    np.testing.assert_allclose(r, a**0.1 * b**0.9, rtol=1e-5)  # the case's 0.9 of the band
+    assert main(["corridor", str(CASE)]) == 0
+    assert f"closed over {lo:.0f}–{hi:.0f} m/s" in capsys.readouterr().out

@@ -160,7 +160,7 @@ def number(value, digits: int = 5, noise: float = 0.0) -> str:
             return "0"
         return f"{value:.{digits}g}"
     if isinstance(value, list | tuple):
-        return ", ".join(number(v, digits, noise) for v in value)
+        return ", ".join(number(v, digits, noise) for v in value) if value else "none"
     return str(value)
 
 

@@ -6,7 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
-from reentry.cli.common import UserError, add_set, load, parse_overrides
+from reentry.cli.common import UserError, add_set, load, parse_overrides, print_pairs
 
 
 def register(sub) -> None:
@@ -28,7 +28,16 @@ def register(sub) -> None:
     co = sub.add_parser("corridor", help="entry corridor of a case's vehicle along its α(V) schedule")
     co.add_argument("case", type=Path, help="case file with [vehicle], [mission] and [thermal] limits")
     co.add_argument("--plot", type=Path, metavar="FILE.png", help="altitude/drag–speed figure")
-    co.add_argument("--fraction", type=float, default=0.8, help="reference drag position in the band (0..1)")
+    co.add_argument(
+        "--fraction",
+        type=float,
+        default=None,
+        help="reference drag position in the band, 0 (glide) to 1 (limit) (default: the case's "
+        "mission.guidance.reference_corridor_fraction, else 0.8)",
+    )
+    co.add_argument(
+        "--csv", type=Path, metavar="FILE.csv", help="boundaries and the reference drag against speed"
+    )
     co.add_argument("--json", action="store_true", help="print the summary as JSON")
 
     he.set_defaults(func=_cmd_heating)
@@ -68,34 +77,80 @@ def _cmd_corridor(args: argparse.Namespace) -> int:
 
     from reentry.cases.heating import run_corridor
 
-    if not 0.0 <= args.fraction <= 1.0:
+    if args.fraction is not None and not 0.0 <= args.fraction <= 1.0:
         raise UserError(f"--fraction {args.fraction}: expected a number within [0, 1]")
     case = load(args.case)
+    fraction, source = _corridor_fraction(args.fraction, case)
     c = run_corridor(case, args.case.parent, str(args.case))
-    closed = c.infeasible_speeds
+    ref = c.reference_drag(fraction)
+    closed = _closed_ranges(c.speed, c.feasible)
     summary = {
         "boundaries": [b.label for b in c.drag],
         "speed_range_m_s": [float(c.speed[0]), float(c.speed[-1])],
         "feasible_fraction": float(c.feasible.mean()),
-        "infeasible_speed_range_m_s": [float(closed.min()), float(closed.max())] if closed.size else None,
+        "infeasible_speed_range_m_s": [closed[0][0], closed[-1][1]] if closed else None,
+        "closed_speed_ranges_m_s": closed,
         "limiting_boundaries": sorted({b.label for b in c.limiting}),
         "min_band_ratio": float(np.min(c.upper_drag / c.lower_drag)),
+        "reference_fraction": fraction,
+        "reference_fraction_from": source,
+        "reference_drag_range_m_s2": [float(np.nanmin(ref)), float(np.nanmax(ref))]
+        if np.isfinite(ref).any()
+        else None,
     }
-    if closed.size:
+    if closed:
         summary["reason"] = (
             "the limit drag falls below the equilibrium-glide drag: no altitude satisfies all limits there"
         )
+    if args.csv is not None:
+        summary["csv"] = str(_write_corridor_csv(args.csv, c, ref))
     if args.plot is not None:
         from reentry.report.corridor_plot import plot_corridor
 
-        summary["plot"] = str(plot_corridor(c, args.plot, case.title or "", args.fraction))
+        summary["plot"] = str(plot_corridor(c, args.plot, case.title or "", fraction))
     if args.json:
         print(json.dumps(summary, indent=2))
         return 0
-    state = "closed" if closed.size else "open"
-    print(
-        f"corridor {state} over {summary['speed_range_m_s'][0]:.0f}–{summary['speed_range_m_s'][1]:.0f} m/s"
-    )
-    for k, v in summary.items():
-        print(f"  {k}: {v}")
+    v0, v1 = summary["speed_range_m_s"]
+    where = "; ".join(f"{a:.0f}–{b:.0f} m/s" for a, b in closed)
+    state = f"closed over {where}" if closed else "open"
+    print_pairs(f"corridor over {v0:.0f}–{v1:.0f} m/s: {state}", summary)
     return 0
+
+
+def _corridor_fraction(flag: float | None, case) -> tuple[float, str]:
+    """The reference drag's fraction of the band and where it came from."""
+    if flag is not None:
+        return flag, "--fraction"
+    g = case.mission.guidance if case.mission is not None else None
+    if g is not None and g.reference_corridor_fraction is not None:
+        return g.reference_corridor_fraction, "mission.guidance.reference_corridor_fraction"
+    return 0.8, "default"
+
+
+def _closed_ranges(speed, feasible) -> list[list[float]]:
+    """[first, last] speed [m/s] of each run of grid points where the corridor is closed."""
+    out: list[list[float]] = []
+    for i, ok in enumerate(feasible):
+        if ok:
+            continue
+        if out and not feasible[i - 1] and i > 0:
+            out[-1][1] = float(speed[i])
+        else:
+            out.append([float(speed[i]), float(speed[i])])
+    return out
+
+
+def _write_corridor_csv(path: Path, c, ref) -> Path:
+    """Speed, each boundary's drag, the band and the reference drag (empty where closed) as CSV."""
+    import csv
+
+    cols = {"speed_m_s": c.speed}
+    cols |= {f"{b.label}_drag_m_s2".replace(" ", "_"): d for b, d in c.drag.items()}
+    cols |= {"glide_drag_m_s2": c.lower_drag, "limit_drag_m_s2": c.upper_drag, "reference_drag_m_s2": ref}
+    with path.open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow([*cols, "feasible"])
+        for i in range(c.speed.size):
+            w.writerow([*(f"{v[i]:.6g}" if v[i] == v[i] else "" for v in cols.values()), int(c.feasible[i])])
+    return path
