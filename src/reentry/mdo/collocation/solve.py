@@ -13,7 +13,7 @@ import numpy as np
 
 from reentry.mdo.collocation.problem import Ends, Problem, SolverOptions
 from reentry.mdo.collocation.result import CollocationResult, NLPSize, PhaseSolution, worst_violations
-from reentry.mdo.collocation.transcription import FEASIBILITY_TOLERANCE, _NLP, _PhaseBlock
+from reentry.mdo.collocation.transcription import _NLP, FEASIBILITY_TOLERANCE, _PhaseBlock
 
 _SUCCESS = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
 

@@ -18,7 +18,6 @@ limits by the control's scale, and the objective by its magnitude at the initial
 
 from __future__ import annotations
 
-
 import casadi as ca
 import numpy as np
 
@@ -84,7 +83,7 @@ def _scale(names, user, guess, lo, hi):
 
 def _guess_rows(phase: Phase, names, table, bounds, t):
     """Guess histories at times ``t``: interpolated from the guess, else linear between the boundary
-    values, else the middle of the bounds (0 where unbounded)."""
+    values (constant at the one given), else the middle of the bounds (0 where unbounded)."""
     g = phase.guess
     rows = []
     for n in names:
@@ -93,7 +92,8 @@ def _guess_rows(phase: Phase, names, table, bounds, t):
             continue
         lo, hi = bounds.get(n, (-np.inf, np.inf))
         mid = 0.5 * (lo + hi) if np.isfinite(lo) and np.isfinite(hi) else 0.0
-        a, b = (_fixed(phase.initial.get(n), mid), _fixed(phase.final.get(n), mid))
+        a = _fixed(phase.initial.get(n), _fixed(phase.final.get(n), mid))
+        b = _fixed(phase.final.get(n), a)
         rows.append(a + (b - a) * (t - t[0]) / max(t[-1] - t[0], 1e-12))
     return np.array(rows).reshape(len(names), t.size)
 

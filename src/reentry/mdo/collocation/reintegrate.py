@@ -1,0 +1,79 @@
+"""Re-integration of an optimum by the simulator: the optimal controls, interpolated in time, flown by
+:func:`reentry.trajectory.simulate` from the optimum's initial state to its final time, and the miss of
+the final position reported against the range flown (the check that the NLP's discrete solution is a
+trajectory of the equations the simulator integrates)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from reentry.mdo.collocation.result import PhaseSolution
+from reentry.planet import Planet, spherical_to_ecef
+from reentry.trajectory import Controls, SimulationOptions, StopConditions, simulate
+from reentry.trajectory.dynamics import Dynamics
+from reentry.trajectory.result import Trajectory
+from reentry.trajectory.state import EntryState
+from reentry.trajectory.vehicle import VehicleModel
+
+
+@dataclass(frozen=True)
+class Reintegration:
+    """``trajectory``: the simulator's flight; ``position_defect`` [m]: distance between its final
+    position and the optimum's; ``range`` [m]: great-circle distance flown by the optimum (initial to
+    final point); ``relative_defect`` = position_defect / range; ``speed_defect`` [m/s]."""
+
+    trajectory: Trajectory
+    position_defect: float
+    range: float
+    relative_defect: float
+    speed_defect: float
+
+
+class InterpolatedControls:
+    """Guidance flying α(t), σ(t) interpolated linearly between the collocation points (a callable
+    ``FlightState -> Controls`` for :func:`simulate`)."""
+
+    def __init__(self, phase: PhaseSolution) -> None:
+        self.time = np.asarray(phase.time, float)
+        self.alpha = np.asarray(phase.controls["alpha"], float)
+        self.bank = np.asarray(phase.controls["bank"], float)
+
+    def __call__(self, s) -> Controls:
+        t = np.asarray(s.time, float)
+        shape = np.shape(s.radius)
+        return Controls(
+            np.broadcast_to(np.interp(t, self.time, self.alpha), shape).copy(),
+            np.broadcast_to(np.interp(t, self.time, self.bank), shape).copy(),
+        )
+
+
+def reintegrate(
+    phase: PhaseSolution,
+    dynamics: Dynamics,
+    vehicle: VehicleModel,
+    planet: Planet,
+    atmosphere,
+    gravity: str = "point_mass",
+    rotation: bool = False,
+    rtol: float = 1e-10,
+) -> Reintegration:
+    """Fly the optimal controls of a spherical-state phase (states named as
+    :data:`~reentry.trajectory.eom.STATE_NAMES`) with the reference (DOP853) integrator."""
+    x = {k: np.asarray(v, float) for k, v in phase.states.items()}
+    entry = EntryState(
+        float(x["radius"][0] - planet.radius), float(x["speed"][0]), float(x["flight_path_angle"][0]),
+        float(x["heading"][0]), float(x["latitude"][0]), float(x["longitude"][0]),
+    )  # fmt: skip
+    model = VehicleModel(float(x["mass"][0]), vehicle.reference_area, vehicle.aero, name=vehicle.name)
+    stop = StopConditions(altitude_min=-1e4, skip_out_altitude=1e7, time_max=phase.duration)
+    opts = SimulationOptions(rtol=rtol, atol=1e-8, gravity=gravity, rotation=rotation)
+    tr = simulate(model, entry, InterpolatedControls(phase), planet, atmosphere, stop, opts, compiled=False)
+    end_sim = spherical_to_ecef(tr.radius[-1], tr.longitude[-1], tr.latitude[-1])
+    end_opt = spherical_to_ecef(x["radius"][-1], x["longitude"][-1], x["latitude"][-1])
+    start = spherical_to_ecef(1.0, x["longitude"][0], x["latitude"][0])
+    arc = float(np.arccos(np.clip(np.dot(start, end_opt / np.linalg.norm(end_opt)), -1.0, 1.0)))
+    defect = float(np.linalg.norm(np.asarray(end_sim) - np.asarray(end_opt)))
+    rng = arc * planet.radius
+    return Reintegration(tr, defect, rng, defect / rng, float(abs(tr.speed[-1] - x["speed"][-1])))
