@@ -1,5 +1,13 @@
-"""Starship-like vehicle of seed 002 (§3.1): a 9 m diameter, 51 m body with a 13 m tangent-ogive nose,
-two actuated front fins, two actuated rear fins and a fixed dorsal fin, NACA 0010 sections.
+"""Starship-like vehicle of seed 002 (§3.1): a 9 m diameter, 51 m body with a 13 m nose "blending into a
+cylinder", two actuated front fins, two actuated rear fins and a fixed dorsal fin, NACA 0010 sections.
+
+The nose: 002 modelled it in OpenVSP from photographs and gives only its length. Its meridian here is
+a blend of the tangent ogive (``nose_fullness`` 0, the slimmest reading: radius 3.47 m at 6.5 m from
+the tip) and the half ellipse of the same length (1: 3.90 m there). The default 0.8 is the round value
+that best meets 002 Fig. 6's two trims (CoM 27.5 m: 32.5° with fins 0/0, 70° with fins −90/−60;
+least squares over k gives 0.79); it gives 32.1° and 70.2°, against 29.7° and 59.5° for the ogive.
+Every other published trim (Figs. 7-8, §6.1) is an independent check, see
+tests/validation/test_starship_3dof_trim.py.
 
 Placement (002 §3.1, Fig. 2–3): the front fins' leading point is 2.6 m aft of the nose on the side of
 the ogive; their root section is tangent to the body, at 22° about Z, and they span 3 m orthogonally to
@@ -30,7 +38,10 @@ from reentry.geometry.primitives import ProfileSegment, _line, ogive_radius, rev
 class StarshipParameters(FamilyParameters):
     body_length_m: float = parameter(51.0, ge=48.0, le=60.0, doc="body length, nose to base [m]")
     diameter_m: float = parameter(9.0, ge=7.0, le=11.0, doc="body diameter [m]")
-    ogive_length_m: float = parameter(13.0, ge=9.0, le=18.0, doc="tangent-ogive nose length [m]")
+    ogive_length_m: float = parameter(13.0, ge=9.0, le=18.0, doc="nose length, tip to the cylinder [m]")
+    nose_fullness: float = parameter(
+        0.8, ge=0.0, le=1.0, doc="nose meridian from the tangent ogive (0) to the half ellipse (1)"
+    )
     front_fin_x_m: float = parameter(2.6, ge=1.5, le=5.0, doc="front fins' leading point aft of the nose [m]")
     front_root_chord_m: float = parameter(3.5, ge=2.5, le=5.0, doc="front fin root chord [m]")
     front_tip_chord_m: float = parameter(2.2, ge=1.2, le=3.5, doc="front fin tip chord [m]")
@@ -81,14 +92,32 @@ class StarshipParameters(FamilyParameters):
             )
 
 
+def _nose_profile(p: StarshipParameters, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Nose radius r(x) and slope dr/dx for 0 <= x <= L: ``nose_fullness`` k blends the tangent ogive
+    and the half ellipse of the same length and base radius, r = (1 - k) r_ogive + k r_ellipse. Both are
+    tangent to the cylinder at x = L, so the blend is too; for k > 0 the tip is blunt (slope infinite at
+    x = 0, nose radius k² R² / L)."""
+    r, length, k = p.diameter_m / 2.0, p.ogive_length_m, p.nose_fullness
+    x = np.asarray(x, dtype=float)
+    d = length - x
+    rho = (r**2 + length**2) / (2.0 * r)
+    r_og = ogive_radius(x, length, r)
+    s_og = d / np.sqrt(rho**2 - d**2)
+    root = np.sqrt(np.maximum(1.0 - (d / length) ** 2, 0.0))
+    r_el = r * root
+    with np.errstate(divide="ignore"):
+        s_el = np.where(root > 0.0, r * d / (length**2 * np.maximum(root, 1e-300)), np.inf)
+    if k == 0.0:
+        return r_og, s_og
+    return (1.0 - k) * r_og + k * r_el, (1.0 - k) * s_og + k * s_el
+
+
 def _body_radius(p: StarshipParameters, x: float) -> tuple[float, float]:
     """Body radius and its slope dr/dx at station x."""
-    r = p.diameter_m / 2.0
     if x >= p.ogive_length_m:
-        return r, 0.0
-    rho = (r**2 + p.ogive_length_m**2) / (2.0 * r)
-    d = p.ogive_length_m - x
-    return float(ogive_radius(x, p.ogive_length_m, r)), d / math.sqrt(rho**2 - d**2)
+        return p.diameter_m / 2.0, 0.0
+    r, slope = _nose_profile(p, np.array([x]))
+    return float(r[0]), float(slope[0])
 
 
 def _body(p: StarshipParameters) -> Mesh:
@@ -98,7 +127,7 @@ def _body(p: StarshipParameters) -> Mesh:
     t = np.linspace(0.0, 1.0, n_og + 1)
     x = p.ogive_length_m * (1.0 - np.cos(0.5 * np.pi * t)) ** 0.8 / (1.0 - np.cos(0.5 * np.pi)) ** 0.8
     x[-1] = p.ogive_length_m
-    nose = ProfileSegment(x, ogive_radius(x, p.ogive_length_m, r), "nose")
+    nose = ProfileSegment(x, _nose_profile(p, x)[0], "nose")
     n_cyl = max(2, math.ceil((p.body_length_m - p.ogive_length_m) / (2.0 * h)))
     segs = [
         nose,
@@ -202,11 +231,13 @@ def starship_assembly(p: StarshipParameters) -> Assembly:
     return Assembly(tuple(parts), ref, symmetric=True)
 
 
-def starship_radii(p: StarshipParameters) -> tuple[None, float]:
-    """The tangent-ogive nose is sharp (no nose radius); the front fins' leading-edge radius at their
-    mean chord [m]."""
+def starship_radii(p: StarshipParameters) -> tuple[float | None, float]:
+    """The nose radius k² R² / L of the blended nose (None for the sharp tangent ogive, k = 0); the
+    front fins' leading-edge radius at their mean chord [m]."""
     chord = 0.5 * (p.front_root_chord_m + p.front_tip_chord_m)
-    return None, naca_leading_edge_radius(p.fin_thickness_ratio, chord)
+    r = p.diameter_m / 2.0
+    nose = p.nose_fullness**2 * r**2 / p.ogive_length_m if p.nose_fullness > 0.0 else None
+    return nose, naca_leading_edge_radius(p.fin_thickness_ratio, chord)
 
 
 STARSHIP = Family(
