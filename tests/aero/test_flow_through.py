@@ -120,3 +120,17 @@ def test_case_file_flow_through_tags_reach_the_pressure_model():
 def test_a_face_cannot_be_both_base_and_flow_through():
     with pytest.raises(InputError, match="both base and flow-through"):
         PressureModel(base_tags=("base", "engine_exit"), flow_through_tags=("engine_exit",))
+
+
+def test_base_wake_from_a_subset_of_the_base_tags():
+    """``base_wake`` true: every base tag sheds a wake; a list: only those (the 001 engine exits none)."""
+    from pydantic import ValidationError
+
+    from reentry.cases.build import regime_options
+
+    tags = ["base", "engine_exit"]
+    assert regime_options(AeroSpec(base_tags=tags, base_wake=True)).potential.base_tags == tuple(tags)
+    assert regime_options(AeroSpec(base_tags=tags, base_wake=["base"])).potential.base_tags == ("base",)
+    assert regime_options(AeroSpec(base_tags=tags)).potential.base_tags == ()
+    with pytest.raises(ValidationError, match="not in base_tags"):
+        AeroSpec(base_tags=["base"], base_wake=["engine_exit"])

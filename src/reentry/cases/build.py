@@ -134,7 +134,7 @@ def regime_options(spec: AeroSpec) -> RegimeOptions:
             compressibility=spec.compressibility,
             trailing_edge_angle=deg2rad(spec.trailing_edge_angle_deg),
             wake_tags=tuple(spec.wake_tags),
-            base_tags=tuple(spec.base_tags) if spec.base_wake else (),
+            base_tags=tuple(spec.base_tags if spec.base_wake is True else spec.base_wake or ()),
         ),
         spec.induced_drag,
         spec.low_speed_friction,

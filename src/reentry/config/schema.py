@@ -286,12 +286,21 @@ class AeroSpec(_Model):
         100.0, ge=60.0, lt=180.0, description="dihedral angle above which a rear edge sheds a wake [deg]"
     )
     wake_tags: list[str] = Field(default_factory=list, description="only these tags shed wakes (empty: all)")
-    base_wake: bool = Field(
-        False, description="the base's lower rim sheds a wake (flat-bottomed lifting bodies, e.g. 003)"
+    base_wake: bool | list[str] = Field(
+        False,
+        description="the base's lower rim sheds a wake (flat-bottomed lifting bodies, e.g. 003): true for "
+        "every base tag, or the list of base tags that shed one",
     )
     all_mach_table: bool = Field(
         False, description="trajectory aero table from Mach 0.2 with the multi-regime model (true/false)"
     )
+
+    @model_validator(mode="after")
+    def _wake_bases_are_bases(self) -> AeroSpec:
+        if isinstance(self.base_wake, list) and not set(self.base_wake) <= set(self.base_tags):
+            extra = sorted(set(self.base_wake) - set(self.base_tags))
+            raise ValueError(f"base_wake names tags {extra} that are not in base_tags")
+        return self
 
 
 class VehicleSpec(_Model):
