@@ -171,3 +171,32 @@ def test_corridor_fraction_case_fraction_csv_and_closed_range(tmp_path, capsys):
     np.testing.assert_allclose(r, a**0.1 * b**0.9, rtol=1e-5)  # the case's 0.9 of the band
     assert main(["corridor", str(CASE)]) == 0
     assert f"closed over {lo:.0f}–{hi:.0f} m/s" in capsys.readouterr().out
+
+
+def test_heating_announces_defaults_and_prints_violated_limits(tmp_path, capsys):
+    """A case without [thermal] is heated with the default stack, said on stderr; every limit has an ok
+    flag, and one exceeded is printed as VIOLATED (the short 003 entry warms the structure above a
+    301 K limit)."""
+    text = CASE.read_text().replace("mach_min = 2.0", "mach_min = 15.0")
+    bare = tmp_path / "bare.toml"
+    bare.write_text(text[: text.index("[thermal]")])
+    assert main(["heating", str(bare), "--json"]) == 0
+    captured = capsys.readouterr()
+    s = json.loads(captured.out)
+    assert s["thermal_defaults"] is True
+    assert "no [thermal] table: default TPS" in captured.err and captured.err.count("\n") == 1
+    assert isinstance(s["structure_limit_ok"], bool)
+    assert all(isinstance(m["ok"], bool) for m in s["material_limits"].values())
+    hot = (
+        _short_case(tmp_path, "")
+        .read_text()
+        .replace("structure_limit_K = 470.0", "structure_limit_K = 301.0")
+    )
+    assert "structure_limit_K = 301.0" in hot
+    p = tmp_path / "hot.toml"
+    p.write_text(hot)
+    assert main(["heating", str(p)]) == 0
+    captured = capsys.readouterr()
+    assert captured.err == ""
+    assert "VIOLATED: structure reaches" in captured.out and "temperature limits" in captured.out
+    assert "{" not in captured.out

@@ -6,7 +6,17 @@ import argparse
 import json
 from pathlib import Path
 
-from reentry.cli.common import UserError, add_set, load, parse_overrides, print_pairs
+from reentry.cli.common import (
+    UserError,
+    add_set,
+    label,
+    load,
+    number,
+    parse_overrides,
+    print_pairs,
+    print_table,
+    warn,
+)
 
 
 def register(sub) -> None:
@@ -52,6 +62,9 @@ def _cmd_heating(args: argparse.Namespace) -> int:
         raise UserError(f"--vtu {args.vtu}: expected a .vtu file")
     h = run_heating(case, args.case.parent, str(args.case), parse_overrides(args.overrides))
     summary = h.summary()
+    summary["thermal_defaults"] = case.thermal is None
+    if case.thermal is None:
+        warn(f"{args.case}: {_default_stack(h.tps)}")
     if args.vtu is not None:
         from reentry.geometry.io import write_mesh
 
@@ -65,11 +78,55 @@ def _cmd_heating(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(summary, indent=2))
         return 0
-    print(f"{case.mission.name}: heating along the entry (stopped on {summary['stop_reason']})")
-    for k, v in summary.items():
-        if k != "stop_reason":
-            print(f"  {k}: {v:.6g}" if isinstance(v, float) else f"  {k}: {v}")
+    _print_heating(
+        f"{case.mission.name}: heating along the entry (stopped on {summary['stop_reason']})", summary
+    )
     return 0
+
+
+def _default_stack(tps) -> str:
+    """The TPS a case without ``[thermal]`` gets, in words."""
+    o = tps.options
+    return (
+        f"no [thermal] table: default TPS used — nose {o.nose_material.name} {o.nose_thickness_m:g} m, "
+        f"body {o.body_material.name} {o.body_thickness_m:g} m, structure {o.structure_material.name} "
+        f"{o.structure_thickness_m:g} m with limit {o.structure_limit_K:g} K"
+    )
+
+
+def _limit_rows(summary: dict) -> list[list[str]]:
+    """One row per limit: what, hottest [K], limit [K], margin [K], "ok" or "VIOLATED"."""
+    rows = []
+
+    def row(what, hottest, limit, ok):
+        status = "ok" if ok else "VIOLATED"
+        rows.append([what, number(hottest), number(limit), number(limit - hottest), status])
+
+    for name, m in summary["material_limits"].items():
+        row(f"{name} surface", m["max_surface_temperature_K"], m["limit_K"], m["ok"])
+    if summary.get("structure_limit_K") is not None:
+        s = summary
+        row("structure", s["max_structure_temperature_K"], s["structure_limit_K"], s["structure_limit_ok"])
+    if "inner_wall_limit_K" in summary:
+        s = summary
+        row(
+            "inner wall", s["inner_wall_max_temperature_K"], s["inner_wall_limit_K"], s["inner_wall_limit_ok"]
+        )
+    return rows
+
+
+def _print_heating(title: str, summary: dict) -> None:
+    """The scalars as a table, the limits as a second one, and each violated limit as its own line."""
+    skip = {"stop_reason", "material_limits", "nose_material_limit_ok", "structure_limit_ok"}
+    skip |= {"inner_wall_limit_ok", "structure_limit_K", "inner_wall_limit_K"}
+    print_pairs(title, {k: v for k, v in summary.items() if k not in skip and not isinstance(v, dict)})
+    for k in ("tps_mass_by_material_kg", "tps_area_m2"):
+        print_pairs(label(k), summary[k])
+    rows = _limit_rows(summary)
+    print_table("temperature limits", ["", "hottest [K]", "limit [K]", "margin [K]", "status"], rows)
+    for r in rows:
+        if r[-1] == "VIOLATED":
+            print(f"VIOLATED: {r[0]} reaches {r[1]} K, above its {r[2]} K limit")
 
 
 def _cmd_corridor(args: argparse.Namespace) -> int:

@@ -183,6 +183,7 @@ class TPSDesign:
             "max_structure_temperature_K": float(np.nanmax(self.max_structure_temperature)),
             "structure_limit_K": o.structure_limit_K if o.structure else None,
             "structure_margin_K": self.structure_margin if o.structure else None,
+            "structure_limit_ok": self.structure_margin >= 0.0 if o.structure else None,
             "fixed_temperature_leeward_panels": int(self.fixed_temperature.sum()),
             "nose_material_limit_ok": self.nose_material_ok,
             "wall_model": o.wall_model,
