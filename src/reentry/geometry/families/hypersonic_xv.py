@@ -249,6 +249,17 @@ def build_hypersonic_xv(p: HypersonicXVParameters) -> Mesh:
     return union(parts, ref, symmetric=True)
 
 
+#: 001 §II.A: the LH2 tank takes at most this share of the fuselage volume (active at the optimum)
+TANK_VOLUME_SHARE = 0.5
+
+
+def fuselage_volume(p: HypersonicXVParameters) -> float:
+    """Volume enclosed by the fuselage hull alone (no wings, tails or engine boxes) [m³], the volume that
+    001 §II.A's tank constraint refers to."""
+    hull, _ = blended_mesh(_fuselage(p), p.panel_size_m)
+    return hull.volume
+
+
 def hypersonic_xv_radii(p: HypersonicXVParameters) -> tuple[float, float]:
     """The fuselage nose's blend radius and the wings' leading-edge radius at their mean chord [m]."""
     chord = 0.5 * p.wing_root_chord_m * (1.0 + p.wing_taper)
