@@ -101,3 +101,21 @@ def test_bad_vehicle_file(tmp_path, capsys):
     f.write_text('title = "no vehicle"\n')
     assert main(["geometry", str(f)]) == 2
     assert "no [vehicle] table" in capsys.readouterr().err
+
+
+def test_geometry_params_lists_bounds_and_units(capsys):
+    """``geometry FILE --params``: every family parameter with its value, bounds and unit, no mesh."""
+    import json as _json
+
+    from reentry.cli.main import main as _main
+
+    path = Path(__file__).resolve().parents[2] / "examples/vehicles/capsule.toml"
+    assert _main(["geometry", str(path), "--params", "--json"]) == 0
+    out = _json.loads(capsys.readouterr().out)
+    rows = {r["name"]: r for r in out["parameters"]}
+    assert out["family"] == "capsule" and "nose_radius_m" in rows
+    r = rows["rear_angle_deg"]
+    assert (r["lower"], r["upper"], r["lower_inclusive"], r["upper_inclusive"]) == (0, 90, False, False)
+    assert "[deg]" in r["doc"]
+    assert _main(["geometry", str(path), "--params"]) == 0
+    assert "(0, 90)" in capsys.readouterr().out

@@ -40,6 +40,11 @@ def register(sub) -> None:
     g.add_argument("--export", type=Path, metavar="FILE", help="write the mesh (.stl, .obj, .tri, .vtu)")
     g.add_argument("--ascii", action="store_true", help="ASCII STL (keeps tags as named solids)")
     g.add_argument("--plot", type=Path, metavar="FILE.png", help="three-view and isometric picture")
+    g.add_argument(
+        "--params",
+        action="store_true",
+        help="list the family's parameters (value in the file, default, bounds, unit) and build nothing",
+    )
 
     a.set_defaults(func=_cmd_atmosphere)
     c.set_defaults(func=_cmd_check)
@@ -111,6 +116,8 @@ def _cmd_geometry(args: argparse.Namespace) -> int:
     from reentry.geometry import write_mesh
 
     case = load_vehicle(args.vehicle)
+    if args.params:
+        return _print_params(case, args.json)
     mesh = case_mesh(case, str(args.vehicle), parse_overrides(args.overrides))
     summary = {"vehicle": case.vehicle.name, "family": case.vehicle.family, **mesh.summary()}
     if args.export is not None:
@@ -156,6 +163,49 @@ def _cmd_geometry(args: argparse.Namespace) -> int:
     for a, b in rows:
         t.add_row(escape(a), escape(b))
     Console(width=160).print(t)
+    return 0
+
+
+def _print_params(case, as_json: bool) -> int:
+    """``geometry FILE --params``: every parameter of the file's family with its bounds and unit."""
+    import dataclasses
+
+    from reentry.geometry import get_family
+
+    fam = get_family(case.vehicle.family)
+    rows = []
+    for f in dataclasses.fields(fam.parameters):
+        m = f.metadata
+        lower = m["ge"] if m["ge"] is not None else m["gt"]
+        upper = m["le"] if m["le"] is not None else m["lt"]
+        rows.append(
+            {
+                "name": f.name,
+                "value": case.vehicle.parameters.get(f.name, f.default),
+                "default": f.default,
+                "lower": lower,
+                "lower_inclusive": m["gt"] is None,
+                "upper": upper,
+                "upper_inclusive": m["lt"] is None,
+                "doc": m["doc"],
+            }
+        )
+    if as_json:
+        print(json.dumps({"family": fam.name, "parameters": rows}, indent=2))
+        return 0
+    from reentry.cli.common import number, print_table
+
+    def bounds(r) -> str:
+        lo = "–∞" if r["lower"] is None else f"{'[' if r['lower_inclusive'] else '('}{r['lower']:g}"
+        hi = "∞" if r["upper"] is None else f"{r['upper']:g}{']' if r['upper_inclusive'] else ')'}"
+        return f"{lo}, {hi}"
+
+    print_table(
+        f"family {fam.name}: {fam.description}",
+        ["parameter", "value", "default", "bounds", "meaning [unit]"],
+        [[r["name"], number(r["value"]), number(r["default"]), bounds(r), r["doc"]] for r in rows],
+        width=220,
+    )
     return 0
 
 
