@@ -22,8 +22,8 @@ from reentry.trajectory.events import crossed, stop_values
 from reentry.trajectory.kernels import air_data, derivative, law_command, law_state
 
 _EPS4 = 4.0 * np.finfo(float).eps
-_stop_values = njit(cache=True)(stop_values)
-_crossed = njit(cache=True)(crossed)
+_stop_values = njit(cache=True, error_model="numpy")(stop_values)
+_crossed = njit(cache=True, error_model="numpy")(crossed)
 
 
 def tableau() -> tuple:
@@ -33,7 +33,7 @@ def tableau() -> tuple:
     return tuple(np.ascontiguousarray(np.asarray(x, float)) for x in parts)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def stage(y, d, w, fac, out):
     """dy/dt with the law's command at the state, law state frozen; returns (α, σ)"""
     r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, d, fac)
@@ -42,7 +42,7 @@ def stage(y, d, w, fac, out):
     return alpha, bank
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _rms(x, scale):
     s = 0.0
     for i in range(x.size):
@@ -50,7 +50,7 @@ def _rms(x, scale):
     return math.sqrt(s / x.size)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def initial_step(y0, f0, t_max, d, w, fac, rtol, atol, work):
     """Hairer's initial step (SciPy's ``select_initial_step``, order 7)"""
     scale = atol + np.abs(y0) * rtol
@@ -69,7 +69,7 @@ def initial_step(y0, f0, t_max, d, w, fac, rtol, atol, work):
     return min(100.0 * h0, h1, t_max)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _combine(K, coef, row, s, y, h, out):
     """out = y + h Σ_j<s coef[row, j] K[j]"""
     for i in range(y.size):
@@ -79,7 +79,7 @@ def _combine(K, coef, row, s, y, h, out):
         out[i] = y[i] + acc * h
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def try_step(t, y, h, K, tab, d, w, fac, rtol, atol, y_new, work, f):
     """One DOP853 trial step from (t, y) with K[0] = f(y): y_new, K[12] = f(y_new); the error norm"""
     a, b, e3, e5 = tab[0], tab[1], tab[3], tab[4]
@@ -108,7 +108,7 @@ def try_step(t, y, h, K, tab, d, w, fac, rtol, atol, y_new, work, f):
     return abs(h) * e5n / math.sqrt((e5n + 0.01 * e3n) * n)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def dense_coefficients(t_old, h, y_old, y, f_old, K, tab, d, w, fac, F, work, f):
     """The 7 rows F of the dense output over the last step (three extra stages into K[13:16])"""
     dd, a_x = tab[5], tab[6]
@@ -131,7 +131,7 @@ def dense_coefficients(t_old, h, y_old, y, f_old, K, tab, d, w, fac, F, work, f)
             F[3 + r, i] = h * acc
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def dense_at(t, t_old, h, y_old, F, out):
     """the dense output at t (SciPy's Dop853DenseOutput)"""
     x = (t - t_old) / h
@@ -144,14 +144,14 @@ def dense_at(t, t_old, h, y_old, F, out):
         out[i] = acc + y_old[i]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _g(t, j, t_old, h, y_old, F, d, fac, limits, work):
     dense_at(t, t_old, h, y_old, F, work)
     _, _, _, v, _, _, _, alt, _, mach = air_data(work, d, fac)
     return _stop_values(alt, v, mach, limits[0], limits[1], limits[2], limits[3])[j]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def brent_root(j, a, b, fa, fb, t_old, h, y_old, F, d, fac, limits, work):
     """Zero of stop function j of the dense output in [a, b] (fa, fb of opposite signs or fb = 0),
     Brent's method to |Δt| ≤ 4 ε (1 + |t|)"""
@@ -193,7 +193,7 @@ def brent_root(j, a, b, fa, fb, t_old, h, y_old, F, d, fac, limits, work):
     return b
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _record(k, t, y, d, w, fac, ts, ys, ctl):
     """output k: time, state and the controls flown there (the command with the frozen law state)"""
     r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, d, fac)
@@ -203,7 +203,7 @@ def _record(k, t, y, d, w, fac, ts, ys, ctl):
     ctl[0, k], ctl[1, k] = law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, work, f):
     """SciPy's step-size loop: (t_new, next |h|, RHS calls), t_new < t when the step became too small"""
     min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
@@ -225,7 +225,7 @@ def _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, wor
         rejected = True
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _stop_in_step(g_old, g_new, t_old, h, y_old, F, d, fac, limits, work):
     """(t_stop, code) of the earliest stop crossed over the step, code 0 when none"""
     t_stop, code = t_old + h, 0
@@ -237,7 +237,7 @@ def _stop_in_step(g_old, g_new, t_old, h, y_old, F, d, fac, limits, work):
     return t_stop, code
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def fly(y0, t_max, output_step, rtol, atol, d, fac, limits, tab):
     """One guided trajectory (as :func:`.integrate.fly_adaptive`) of the pack ``d``: output times,
     states (k, m), controls (α, σ) at each output, stop code (−1: step size underflow), RHS calls."""
@@ -286,13 +286,13 @@ def fly(y0, t_max, output_step, rtol, atol, d, fac, limits, tab):
         K[0] = K[12]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _stops(y, d, fac, limits):
     _, _, _, v, _, _, _, h, _, mach = air_data(y, d, fac)
     return _stop_values(h, v, mach, limits[0], limits[1], limits[2], limits[3])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def any_crossed(g_old, g_new):
     for j in range(4):
         if _crossed(g_old[j], g_new[j]):

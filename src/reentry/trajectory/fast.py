@@ -59,7 +59,7 @@ TABLE_TOLERANCE = 1e-4
 TABLE_STEP = 5.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _held_stage(t, y, args, out):
     """dy/dt with (α, σ) held, into out: the RK4 stage of the compiled path"""
     d, fac, alpha, bank = args
@@ -67,19 +67,19 @@ def _held_stage(t, y, args, out):
     derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, fac, out)
 
 
-_rk4_step = njit(cache=True)(rk4_step_for(_held_stage))
-_stop_values = njit(cache=True)(stop_values)
-_crossed = njit(cache=True)(crossed)
-_crossing_weight = njit(cache=True)(crossing_weight)
+_rk4_step = njit(cache=True, error_model="numpy")(rk4_step_for(_held_stage))
+_stop_values = njit(cache=True, error_model="numpy")(stop_values)
+_crossed = njit(cache=True, error_model="numpy")(crossed)
+_crossing_weight = njit(cache=True, error_model="numpy")(crossing_weight)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _stops(y, d, fac, limits):
     _, _, _, v, _, _, _, h, _, mach = air_data(y, d, fac)
     return _stop_values(h, v, mach, limits[0], limits[1], limits[2], limits[3])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _fly_one(y0, dt, t_max, out_step, d, limits, fac, heat_k, nose, record):
     """One trajectory by the shared RK4 step and stops (as :func:`.integrate.fly_rk4`): the law commanded
     once per step at its start, its law state carried, the controls held. Returns peaks over the steps'
@@ -132,7 +132,7 @@ def _fly_one(y0, dt, t_max, out_step, d, limits, fac, heat_k, nose, record):
     return peak_g, peak_q, peak_h, t, y, code, ts[:i_rec], ys[:, :i_rec], ctl[:, :i_rec]
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, parallel=True, error_model="numpy")
 def _batch(y0s, dt, t_max, d, limits, facs, heat_k, nose):
     """Every trajectory of the batch on its own (prange): rows peak g, q, heat flux, end time, end
     state (7), stop code."""

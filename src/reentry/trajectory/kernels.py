@@ -15,6 +15,9 @@ lift, drag) multipliers (Monte Carlo dispersions; 1 for a nominal flight). Parts
 (:func:`system_pack`: μ, planet radius, J2, Ω, reference area, C_S, planar flag); the atmosphere
 (h0 [m], dh [m], ln ρ, a on a uniform altitude grid); the aerodynamics (Mach axis, α axis [rad],
 C_L, C_D tables, bilinear, clamped at the edges).
+
+The compiled functions use numba's numpy error model: a division by zero gives inf or NaN, as the
+numpy reference path does, instead of a per-division check raising ZeroDivisionError.
 """
 
 from __future__ import annotations
@@ -67,7 +70,7 @@ HEADER = 16
 L_KIND, L_VAR, L_NP, L_NR, L_GAINS, L_NORMAL, L_STATE0, L_NM, L_NA, L_DATA = 0, 1, 2, 3, 4, 17, 20, 23, 24, 25
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _find(x, d, o, n):
     """i with d[o+i] <= x < d[o+i+1] (0 <= i <= n-2), x within the axis"""
     lo, hi = 0, n
@@ -80,7 +83,7 @@ def _find(x, d, o, n):
     return min(max(lo - 1, 0), n - 2)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def interp1(x, d, ox, oy, n):
     """np.interp of the axis d[ox:ox+n] and values d[oy:oy+n]: piecewise linear, held beyond the ends"""
     if x <= d[ox]:
@@ -91,7 +94,7 @@ def interp1(x, d, ox, oy, n):
     return d[oy + i] + (x - d[ox + i]) * ((d[oy + i + 1] - d[oy + i]) / (d[ox + i + 1] - d[ox + i]))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def bilinear2(x, y, d, o, nx, ny):
     """C_L, C_D tables (nx, ny) at d[o + 2nx... ] on the axes d[o:o+nx], d[o+nx:o+nx+ny], bilinear,
     clamped at the edges"""
@@ -109,7 +112,7 @@ def bilinear2(x, y, d, o, nx, ny):
     return a, b
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def air(h, d):
     """(ρ [kg/m³], a [m/s]) at altitude h [m]: ln ρ and a linear on the uniform table, clamped"""
     n = int(d[ATM_N])
@@ -120,7 +123,7 @@ def air(h, d):
     return math.exp(d[lr] + frac * (d[lr + 1] - d[lr])), d[sa] + frac * (d[sa + 1] - d[sa])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def gravity(r, lat, mu, rad, j2):
     """compiled copy of :func:`.eom.gravity_components` (inward radial, northward)"""
     g = mu / (r * r)
@@ -131,7 +134,7 @@ def gravity(r, lat, mu, rad, j2):
     return g * (1.0 - 1.5 * k * (3.0 * s * s - 1.0)), -3.0 * g * k * s * math.cos(lat)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def spherical_eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omega, out):
     """compiled copy of :func:`.eom.spherical_derivatives` (checked against it by a test), into out"""
     r, lat, v, gam, psi = y[0], y[2], y[3], y[4], y[5]
@@ -156,7 +159,7 @@ def spherical_eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omeg
     out[6] = -mdot
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def planar_eom(y, lift, drag, mu, radius, out):
     """compiled copy of :func:`.eom.planar_derivatives` (unpowered), into out"""
     h, v, gam = y[1], y[2], y[3]
@@ -170,7 +173,7 @@ def planar_eom(y, lift, drag, mu, radius, out):
     out[4] = 0.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def air_data(y, d, fac):
     """(r, λ, φ, V, γ, ψ, m, h) of a state vector (the spherical view of :mod:`.dynamics`) and the
     (dispersed) density and Mach there"""
@@ -183,7 +186,7 @@ def air_data(y, d, fac):
     return r, lon, lat, v, gam, psi, m, h, rho * fac[0], v / a
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, fac, out):
     """dy/dt of (α, σ) held at a state of known air data, into out; returns the (lift, drag, side)
     specific forces [m/s²] (:meth:`.system.FlightSystem.forces` for table or constant aerodynamics)"""
@@ -200,7 +203,7 @@ def derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, fac, out):
     return lift, drag, side
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach):
     """(α, σ) of the law at a flight state, its law state w[0:3] frozen; the new law state goes into
     w[3:6]. Compiled copy of the laws' ``command`` (Schedule, ConstantAttitude, DragTracking with
@@ -216,7 +219,7 @@ def law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach):
     return _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0):
     """003 §6(c) drag tracking (reentry.guidance.DragTracking.command), α_ref = alpha0"""
     g = o + L_GAINS
@@ -263,7 +266,7 @@ def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0):
     return alpha, bank
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach):
     """:func:`law_command` callable from Python (tests)"""
     return law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach)
@@ -291,7 +294,7 @@ def pack(sysp, atm, aero, law: CompiledLaw) -> FloatArray:
     return np.ascontiguousarray(np.concatenate([np.asarray(x, float).ravel() for x in parts]))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def law_state(d):
     """The work array of a flight: initial law state (3) and room for the new one (3)."""
     o = int(d[LAW_AT]) + L_STATE0
