@@ -256,10 +256,7 @@ class AeroSpec(_Model):
     )
     tags: dict[str, TagMethodsSpec] = Field(default_factory=dict, description="methods per panel tag")
     base_tags: list[str] = Field(["base"], description="tags given the base pressure of 001 eq. (1)")
-    flow_through_tags: list[str] = Field(
-        default_factory=list,
-        description="engine intake/exit faces left out of the external pressure and friction (flow-through)",
-    )
+    flow_through_tags: list[str] = Field([], description="intake faces without external pressure/friction")
     gamma: float = Field(1.4, gt=1.0, le=1.7, description="ratio of specific heats, 1..1.7")
     effective_gamma: float | None = Field(
         None, gt=1.0, le=1.7, description="γ for C_p,max (modified Newtonian)"
@@ -287,9 +284,7 @@ class AeroSpec(_Model):
     )
     wake_tags: list[str] = Field(default_factory=list, description="only these tags shed wakes (empty: all)")
     base_wake: bool | list[str] = Field(
-        False,
-        description="the base's lower rim sheds a wake (flat-bottomed lifting bodies, e.g. 003): true for "
-        "every base tag, or the list of base tags that shed one",
+        False, description="base lower rims shed a wake (flat-bottomed bodies): true, or which base tags"
     )
     all_mach_table: bool = Field(
         False, description="trajectory aero table from Mach 0.2 with the multi-regime model (true/false)"
