@@ -168,3 +168,23 @@ def test_trim_finds_the_capsule_trim_at_alpha_zero(capsys):
     assert main(args) == 0
     out = capsys.readouterr().out
     assert "C_mα [1/rad]" in out and "L/D" in out and "e-1" not in out
+
+
+def test_aero_table_states_references_methods_and_prints_round_off_as_zero(capsys):
+    assert main(["aero", str(V / "capsule.toml"), "--mach", "10", "--alpha", "0,10"]) == 0
+    out = capsys.readouterr().out
+    assert "S_ref = " in out and "l_ref = " in out and "moment point" in out
+    assert "modified_newtonian/prandtl_meyer" in out and "alpha [°]" in out
+    assert "e-1" not in out  # C_Y, C_l, C_n of the symmetric capsule are round-off: 0
+
+
+def test_aerodb_and_trimdb_print_tables(tmp_path, capsys):
+    db = tmp_path / "db.nc"
+    assert _small_starship_db(db) == 0
+    out = capsys.readouterr().out
+    assert "aerodynamic database" in out and "{" not in out
+    args = ["trimdb", str(db), "--mach", "15", "--xcg-m", "27.5", "--controls", "front_fin_deg,rear_fin_deg"]
+    assert main([*args, "--alpha-trim", "40:50:10", "--xcg-range", "26:28:1"]) == 0
+    out = capsys.readouterr().out
+    assert "pitch equilibria" in out and "iso-trim α = 40°" in out and "stable α [°]" in out
+    assert "[None" not in out and "nan" not in out and "{" not in out

@@ -13,11 +13,13 @@ from reentry.cli.common import (
     add_methods,
     add_set,
     case_mesh,
+    label,
     load,
     load_vehicle,
     number,
     parse_overrides,
     parse_values,
+    print_pairs,
     print_table,
 )
 
@@ -180,18 +182,23 @@ def _cmd_aero(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(rows, indent=2))
         return 0
-    from rich.console import Console
-    from rich.table import Table
-
-    t = Table(
-        title=f"{case.vehicle.name}: aerodynamics ({'inclination' if regimes is None else 'multi-regime'})"
+    ref = coeffs.moment_point
+    r = mesh.reference
+    methods = "multi-regime (panel method, blend, inclination)" if regimes is not None else "inclination"
+    d = model.default
+    tags = "".join(f", {t}: {m.compression}/{m.expansion}" for t, m in model.per_tag.items())
+    print(
+        f"S_ref = {r.area:.4g} m², l_ref = {r.length:.4g} m, moment point ({ref[0]:.4g}, {ref[1]:.4g}, "
+        f"{ref[2]:.4g}) m; regime: {methods}; windward/leeward: {d.compression}/{d.expansion}{tags}; "
+        f"friction {'on' if friction is not None else 'off'}"
     )
     keys = list(rows[0])
-    for k in keys:
-        t.add_column(k, justify="right")
-    for r in rows:
-        t.add_row(*(f"{r[k]:.5g}" for k in keys))
-    Console(width=220).print(t)
+    print_table(
+        f"{case.vehicle.name}: aerodynamic coefficients",
+        [label(k) for k in keys],
+        [[number(row[k], noise=COEFFICIENT_NOISE) for k in keys] for row in rows],
+        width=220,
+    )
     return 0
 
 
@@ -245,7 +252,10 @@ def _cmd_aerodb(args: argparse.Namespace) -> int:
     out = {"database": str(db.save(args.output)), "dims": dims}
     if args.csv is not None:
         out["csv"] = str(db.to_csv(args.csv))
-    print(json.dumps(out, indent=2) if args.json else "\n".join(f"{k}: {v}" for k, v in out.items()))
+    if args.json:
+        print(json.dumps(out, indent=2))
+        return 0
+    print_pairs(f"{case.vehicle.name}: aerodynamic database", {**out, "dims": None} | out["dims"])
     return 0
 
 
@@ -391,5 +401,29 @@ def _cmd_trimdb(args: argparse.Namespace) -> int:
         if fams:
             files.append(str(plot_trim_families(fams, args.plot_dir / "iso_trim.png")))
         result["plots"] = files
-    print(json.dumps(result, indent=2) if args.json else "\n".join(f"{k}: {v}" for k, v in result.items()))
+    if args.json:
+        print(json.dumps(result, indent=2))
+        return 0
+    _print_trimdb(result, pair)
     return 0
+
+
+def _print_trimdb(result: dict, pair: list[str]) -> None:
+    """trimdb's result as tables: the controls, the equilibria, the stable α sweep, the families."""
+    print_pairs(f"Mach {result['mach']:g}, x_cg = {result['xcg_m']:g} m: controls", result["controls"])
+    print_table(
+        "pitch equilibria",
+        ["α [°]", "stable"],
+        [[number(e["alpha_deg"]), number(e["stable"])] for e in result["equilibria"]],
+    )
+    if "stable_alpha_vs_xcg" in result:
+        rows = [[number(r["xcg_m"]), number(r["stable_alpha_deg"])] for r in result["stable_alpha_vs_xcg"]]
+        print_table("stable α against centre of mass", ["x_cg [m]", "stable α [°]"], rows)
+    for f in result.get("iso_trim", []):
+        rows = [[number(a), number(b)] for a, b in zip(f[pair[0]], f[pair[1]], strict=True)]
+        title = (
+            f"iso-trim α = {f['alpha_deg']:g}°: C_L {number(f['CL_min_max'])}, C_D {number(f['CD_min_max'])}"
+        )
+        print_table(title, [label(pair[0]), label(pair[1])], rows)
+    for p in result.get("plots", []):
+        print(f"plot: {p}")
