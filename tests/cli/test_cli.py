@@ -172,20 +172,36 @@ def test_version_loads_no_numerical_library():
 
 
 def test_only_project_errors_are_user_errors(monkeypatch, capsys):
-    """main turns a ReentryError into one line and exit status 2; any other exception is a bug and
-    propagates (no blanket ValueError)."""
+    """main turns a ReentryError into one line and exit status 2; any other exception is a bug: one line
+    naming its type and the file holding its traceback, exit status 1 (no blanket ValueError as a user
+    error, no traceback on the terminal); Ctrl-C exits 130; warnings come after the error line."""
+    import re
+    import warnings
+
     from reentry.cli import geometry
     from reentry.errors import ParameterError
 
     def bad(_args):
+        warnings.warn("dropped 3 degenerate panels", stacklevel=1)
         raise ParameterError("span_m", "30 is outside [5, 11]")
 
     def bug(_args):
         raise ValueError("a bug")
 
+    def interrupted(_args):
+        raise KeyboardInterrupt
+
     monkeypatch.setattr(geometry, "_cmd_check", bad)
     assert main(["check", "x.toml"]) == 2
-    assert capsys.readouterr().err == "reentry: error: span_m: 30 is outside [5, 11]\n"
+    assert capsys.readouterr().err.splitlines() == [
+        "reentry: error: span_m: 30 is outside [5, 11]",
+        "reentry: warning: dropped 3 degenerate panels",
+    ]
     monkeypatch.setattr(geometry, "_cmd_check", bug)
-    with pytest.raises(ValueError, match="a bug"):
-        main(["check", "x.toml"])
+    assert main(["check", "x.toml"]) == 1
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "internal error: ValueError: a bug" in err
+    log = re.search(r"traceback in (\S+)\)", err).group(1)
+    assert "raise ValueError" in Path(log).read_text()
+    monkeypatch.setattr(geometry, "_cmd_check", interrupted)
+    assert main(["check", "x.toml"]) == 130
