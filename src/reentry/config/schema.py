@@ -637,3 +637,27 @@ class CaseFile(_Model):
     mass: MassSpec | None = None
     atmosphere: AtmosphereSpec = AtmosphereSpec()
     planet: PlanetSpec = PlanetSpec()
+    trajopt: TrajoptSpec | None = None
+
+
+class TrajoptSpec(_Model):
+    """``[trajopt]``: trajectory optimization of the case's entry by direct collocation
+    (``reentry trajopt``): α(t), σ(t) as controls from the case's flight as the initial guess; limits
+    default to the case's ``[thermal]`` (stagnation temperature via σεT⁴ of the nose material, load
+    factor)."""
+
+    objective: Literal["max_crossrange", "min_time", "min_heat_load"] = Field("max_crossrange")
+    transcription: Literal["hs", "trapezoid"] = Field("hs", description="Hermite–Simpson or trapezoidal")
+    intervals: int = Field(60, ge=2, description="mesh intervals")
+    final_speed_m_s: Positive = Field(1500.0, description="terminal speed [m/s]")
+    final_altitude_min_m: float = Field(15_000.0, description="terminal altitude, lower bound [m]")
+    final_altitude_max_m: float = Field(45_000.0, description="terminal altitude, upper bound [m]")
+    alpha_min_deg: float = Field(10.0)
+    alpha_max_deg: float = Field(45.0)
+    bank_max_deg: Positive = Field(90.0, description="|σ| bound [deg]")
+    alpha_rate_max_deg_s: Positive | None = Field(2.0)
+    bank_rate_max_deg_s: Positive | None = Field(10.0)
+    stagnation_temperature_limit_K: Positive | None = Field(None, description="default: [thermal]'s")
+    max_load_factor_g: Positive | None = Field(None, description="default: [thermal]'s")
+    max_dynamic_pressure_Pa: Positive | None = Field(None)
+    max_iterations: int = Field(3000, ge=1)
