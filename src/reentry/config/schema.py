@@ -353,6 +353,8 @@ class VehicleSpec(_Model):
     @classmethod
     def _finite(cls, v: dict[str, bool | int | float]) -> dict[str, bool | int | float]:
         for k, x in v.items():
+            if isinstance(x, int) and not isinstance(x, bool) and abs(x) > 2**63:
+                raise ValueError(f"parameter {k} is too large an integer")
             if not math.isfinite(x):
                 raise ValueError(f"parameter {k} must be a finite number")
         return v
