@@ -7,12 +7,10 @@ import random
 import sys
 from pathlib import Path
 
-import pytest
-
 from reentry.cli.main import main
 
 sys.path.insert(0, str(Path(__file__).parent))
-from mutate import mutate  # noqa: E402
+from mutate import mutate
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").rglob("*.toml"))
 RUNS = 2000
