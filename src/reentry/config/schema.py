@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import itertools
 import math
-from typing import Annotated, Literal
+from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from reentry.aero.names import (
     BAND_REGIMES,
@@ -23,23 +23,22 @@ from reentry.aero.names import (
     METHOD_PRESETS,
     REGIMES,
 )
+from reentry.config.base import Positive, _Model
+from reentry.config.study_spec import (
+    ConstraintSpec,
+    DesignVariableSpec,
+    ObjectiveSpec,
+    OptimizerSpec,
+    StudySpec,
+)
+from reentry.config.thermal_spec import CabinSpec, ThermalSpec
 from reentry.geometry.families import FAMILY_NAMES as FAMILIES
 from reentry.geometry.io import MESH_FAMILY, MESH_UNITS
 from reentry.planet.earth import GravityModel
-from reentry.thermal.names import (
-    CONDUCTION_SCHEMES,
-    CORRELATION_ALIASES,
-    STAGNATION_CORRELATIONS,
-    WALL_MODELS,
-)
 from reentry.trajectory.state import EntryState
 
-
-class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, str_strip_whitespace=True)
-
-
-Positive = Annotated[float, Field(gt=0.0)]
+__all__ = ["CabinSpec", "ConstraintSpec", "DesignVariableSpec", "ObjectiveSpec", "OptimizerSpec", "StudySpec",
+           "ThermalSpec"]  # fmt: skip
 
 
 class AtmosphereSpec(_Model):
@@ -360,84 +359,6 @@ class VehicleSpec(_Model):
         return v
 
 
-class DesignVariableSpec(_Model):
-    """One design variable of a study: a vehicle or mission parameter between bounds."""
-
-    name: str = Field(
-        min_length=1, description="parameter name, e.g. vehicle.nose_radius_m or mission.bank_deg"
-    )
-    lower: float = Field(description="lower bound (units of the parameter)")
-    upper: float = Field(description="upper bound (units of the parameter)")
-    initial: float | None = Field(None, description="initial value, within the bounds")
-
-    @model_validator(mode="after")
-    def _bounds(self) -> DesignVariableSpec:
-        if not self.lower < self.upper:
-            raise ValueError(f"lower bound {self.lower} must be below upper bound {self.upper}")
-        if self.initial is not None and not self.lower <= self.initial <= self.upper:
-            raise ValueError(f"initial value {self.initial} is outside [{self.lower}, {self.upper}]")
-        return self
-
-
-class ObjectiveSpec(_Model):
-    """One objective of a study."""
-
-    name: str = Field(min_length=1, description="quantity to optimize, e.g. tps_mass_kg")
-    sense: Literal["minimize", "maximize"] = Field("minimize", description="minimize or maximize")
-
-
-class ConstraintSpec(_Model):
-    """One constraint of a study: lower <= quantity <= upper (at least one bound)."""
-
-    name: str = Field(min_length=1, description="constrained quantity, e.g. touchdown_speed_m_s")
-    lower: float | None = Field(None, description="lower limit (units of the quantity)")
-    upper: float | None = Field(None, description="upper limit (units of the quantity)")
-
-    @model_validator(mode="after")
-    def _one_bound(self) -> ConstraintSpec:
-        if self.lower is None and self.upper is None:
-            raise ValueError("a constraint needs a lower or an upper limit")
-        if self.lower is not None and self.upper is not None and self.lower > self.upper:
-            raise ValueError(f"lower limit {self.lower} is above upper limit {self.upper}")
-        return self
-
-
-class OptimizerSpec(_Model):
-    """Optimizer settings of a study."""
-
-    algorithm: Literal["nsga2", "ga", "collocation"] = Field("nsga2", description="nsga2, ga or collocation")
-    population: int = Field(40, ge=2, le=100_000, description="population size, 2..100000")
-    generations: int = Field(50, ge=1, le=100_000, description="number of generations, 1..100000")
-    seed: int = Field(0, ge=0, description="random seed, >= 0")
-
-
-class StudySpec(_Model):
-    """``[study]``: design variables, objectives, constraints and optimizer of a design study.
-
-    Variable, objective and constraint names are checked against the analysis chain by the optimizer
-    layer; here they must be unique and well formed.
-    """
-
-    name: str = Field(min_length=1, description="study name")
-    variables: list[DesignVariableSpec] = Field(
-        min_length=1, description="design variables [[study.variables]]"
-    )
-    objectives: list[ObjectiveSpec] = Field(min_length=1, description="objectives [[study.objectives]]")
-    constraints: list[ConstraintSpec] = Field(
-        default_factory=list, description="constraints [[study.constraints]]"
-    )
-    optimizer: OptimizerSpec = OptimizerSpec()
-
-    @model_validator(mode="after")
-    def _unique(self) -> StudySpec:
-        for what, items in (("variable", self.variables), ("objective", self.objectives)):
-            names = [i.name for i in items]
-            dup = next((n for n in names if names.count(n) > 1), None)
-            if dup is not None:
-                raise ValueError(f"{what} {dup!r} appears twice")
-        return self
-
-
 class RangeSpec(_Model):
     """An inclusive range ``{start = , stop = , step = }``."""
 
@@ -484,122 +405,6 @@ class GridSpec(_Model):
                 raise ValueError("Mach numbers must be positive")
         for vals in self.controls.values():
             self.axis(vals)
-        return self
-
-
-class CabinSpec(_Model):
-    """``[thermal.cabin]``: 003 §4(c) cabin model (defaults are this project's, see the materials file)."""
-
-    contents_mass_kg: float = Field(400.0, gt=0.0, description="cabin contents mass [kg]")
-    contents_specific_heat_J_kgK: float = Field(
-        3000.0, gt=0.0, description="contents specific heat [J/(kg K)]"
-    )
-    radius_m: float = Field(0.9, gt=0.0, description="pressure-vessel radius [m]")
-    length_m: float = Field(3.0, gt=0.0, description="pressure-vessel length [m]")
-    insulation_thickness_m: float = Field(0.05, gt=0.0, description="annular insulation thickness [m]")
-    insulation_conductivity_W_mK: float = Field(0.04, gt=0.0, description="insulation conductivity [W/(m K)]")
-
-
-class ThermalSpec(_Model):
-    """``[thermal]``: TPS stacks (nose and body), structure, limits, sizing, cabin and corridor limits."""
-
-    nose_tags: list[str] = Field(["nose"], description="panel tags that get the nose stack")
-    nose_material: str = Field("RCC", description="nose TPS material (library name)")
-    nose_thickness_m: float = Field(0.2, gt=0.0, le=1.0, description="nose TPS thickness [m]")
-    body_material: str = Field("HRSI", description="body TPS material (library name)")
-    body_thickness_m: float = Field(0.045, gt=0.0, le=1.0, description="body TPS thickness [m]")
-    structure_material: str = Field("aluminium_2024", description="structure material (library name)")
-    structure_thickness_m: float = Field(0.004, gt=0.0, le=0.1, description="structure skin thickness [m]")
-    structure_limit_K: float = Field(450.0, gt=0.0, description="structure (bondline) temperature limit [K]")
-    initial_temperature_K: float = Field(300.0, gt=0.0, description="initial temperature [K]")
-    leeward_fraction: float = Field(0.02, ge=0.0, le=1.0, description="leeward flux / stagnation flux")
-    leeward_temperature_K: float | None = Field(
-        None, gt=0.0, description="hold always-leeward panels at this wall temperature [K] (000 §3.5)"
-    )
-    transition_reynolds: float = Field(1.0e6, gt=0.0, description="transition Reynolds number (003: 1e6)")
-    cells_per_layer: int = Field(12, ge=2, le=200, description="conduction cells per TPS layer")
-    governing_panels: int | None = Field(
-        None,
-        ge=1,
-        le=100_000,
-        description="march only this many governing panels per zone and criterion (peak heating, heat load, "
-        "load per thickness): a study's setting; default: every panel",
-    )
-    size: bool = Field(False, description="size the body TPS thickness per heat-load zone (true/false)")
-    zones: int = Field(8, ge=1, le=200, description="heat-load zones for sizing")
-    time_step_s: float = Field(2.0, gt=0.0, le=60.0, description="conduction time step [s]")
-    cabin: CabinSpec | None = None
-    max_load_factor_g: float | None = Field(None, gt=0.0, description="corridor load-factor limit [g]")
-    max_dynamic_pressure_Pa: float | None = Field(
-        None, gt=0.0, description="corridor dynamic-pressure limit [Pa]"
-    )
-    stagnation_temperature_limit_K: float | None = Field(None, gt=0.0, description="corridor nose limit [K]")
-    lower_surface_temperature_limit_K: float | None = Field(
-        None, gt=0.0, description="corridor lower-surface limit [K]"
-    )
-    lower_surface_x_m: float = Field(4.5, gt=0.0, description="lower-surface reference point (003: 4.5 m)")
-    wall_model: Literal[WALL_MODELS] = Field(
-        "energy_balance",
-        description="outer wall: energy balance coupled to conduction (003 eq. 4.1) or radiative-equilibrium "
-        "temperature imposed on the conduction (000 §3.5)",
-    )
-    stagnation_correlation: Literal[STAGNATION_CORRELATIONS + tuple(CORRELATION_ALIASES)] = Field(
-        "tauber",
-        description="stagnation-point heating: Tauber's form of 003 eq. 4.3 (C = 1.83e-4; '003' is accepted "
-        "for it), Sutton–Graves (1.7415e-4) or "
-        "Fay–Riddell with an equilibrium-air edge (heating job; the corridor keeps 003 eq. 4.3)",
-    )
-    turbulent_origin: Literal["transition", "virtual"] = Field(
-        "transition",
-        description="turbulent running length x_T from the transition point (003 §4a) or from a virtual "
-        "origin ahead of it where the turbulent heating equals the laminar heating at transition",
-    )
-    hot_wall: bool = Field(
-        True,
-        description="heating falls with the wall temperature, (1 − h_w/h_0) of 003 eqs. 4.3–4.4, coupled to "
-        "the wall and corridor temperatures (false: the fluxes to a 300 K wall)",
-    )
-    corridor_conduction: bool = Field(
-        False,
-        description="stagnation temperature boundary from the surface balance with conduction into the nose "
-        "stack held at the limit along the boundary from the entry speed on (003 §3); false: radiative "
-        "equilibrium",
-    )
-    conduction_scheme: Literal[CONDUCTION_SCHEMES] = Field(
-        "backward_euler", description="time scheme of the in-depth conduction"
-    )
-    structure: bool = Field(
-        True, description="structure layer under the TPS (false: adiabatic TPS back, 000)"
-    )
-    nose_zone: Literal["tags", "000"] = Field(
-        "tags", description="panels with the nose material: nose_tags, or 000's nose + leading edges + belly"
-    )
-    thickness_law: Literal["uniform", "bilinear"] = Field(
-        "uniform", description="uniform nose/body thicknesses or 000's bi-linear law from nose_thickness_m"
-    )
-    bilinear_body_ratio: float = Field(
-        0.4, gt=0.0, le=1.0, description="bi-linear law: body / nose thickness"
-    )
-    bilinear_break_station: float = Field(
-        0.2, gt=0.0, lt=1.0, description="bi-linear law: end of the first piece, fraction of the length"
-    )
-    bilinear_leeward_ratio: float = Field(
-        0.5, gt=0.0, le=1.0, description="bi-linear law: leeward / windward thickness around a section"
-    )
-    inner_wall_limit_K: float | None = Field(
-        None, gt=0.0, description="limit of the TPS inner-wall temperature T_w1 [K] (000: LI-900, 1644 K)"
-    )
-
-    @model_validator(mode="after")
-    def _one_thickness_rule(self) -> ThermalSpec:
-        if self.size and self.thickness_law == "bilinear":
-            raise ValueError(
-                "size = true sizes uniform zones; it cannot be combined with thickness_law = bilinear"
-            )
-        if self.size and self.wall_model != "energy_balance":
-            raise ValueError(
-                "size = true sizes against the energy-balance wall; set wall_model = energy_balance"
-            )
         return self
 
 
