@@ -15,12 +15,6 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from reentry.planet import Planet, enu_to_ecef_matrix, spherical_to_ecef
-from reentry.trajectory.dynamics import SphericalRotating
-from reentry.trajectory.eom import STATE_NAMES
-from reentry.trajectory.result import Trajectory
-from reentry.trajectory.state import EntryState
-from reentry.trajectory.vehicle import TableAero, VehicleModel
 from reentry.mdo.collocation.models import (
     EntryModel,
     SmoothAero,
@@ -28,7 +22,13 @@ from reentry.mdo.collocation.models import (
     entry_ode,
     guess_from_trajectory,
 )
-from reentry.mdo.collocation.problem import Objective, Phase, Problem
+from reentry.mdo.collocation.problem import Guess, Objective, Phase, Problem
+from reentry.planet import Planet, enu_to_ecef_matrix, spherical_to_ecef
+from reentry.trajectory.dynamics import SphericalRotating
+from reentry.trajectory.eom import STATE_NAMES
+from reentry.trajectory.result import Trajectory
+from reentry.trajectory.state import EntryState
+from reentry.trajectory.vehicle import TableAero, VehicleModel
 
 OBJECTIVES = ("max_crossrange", "min_time", "min_heat_load")
 
@@ -92,6 +92,11 @@ def entry_problem(
     below = np.nonzero(v <= limits.final_speed)[0]
     t_end = float(guess.time[below[0]]) if below.size else float(guess.time[-1])
     g = guess_from_trajectory(guess, until=t_end)
+    # one bank side (the side of the guess's crossrange): a guided flight's bank reversals are steps
+    # that no rate limit allows and that start the NLP far from a one-sided maximum-crossrange arc
+    n = plane_normal(initial)
+    side = np.sign(float(crossrange_sine({k: g.states[k][-1] for k in ("longitude", "latitude")}, n))) or 1.0
+    g = Guess(g.time, g.states, {**g.controls, "bank": -side * np.abs(g.controls["bank"])})
     path = {}
     for name, lim in (("heat_flux", limits.heat_flux_max), ("load_factor", limits.load_factor_max),
                       ("dynamic_pressure", limits.dynamic_pressure_max)):  # fmt: skip

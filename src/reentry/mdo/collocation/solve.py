@@ -131,7 +131,7 @@ def solve(problem: Problem, options: SolverOptions | None = None) -> Collocation
 
 
 def _phase_solution(block, w, x) -> PhaseSolution:
-    t0, dur, X, U, O = (np.asarray(v) for v in ca.Function("h", [w], block.history())(x))
+    t0, dur, X, U, outs = (np.asarray(v) for v in ca.Function("h", [w], block.history())(x))
     t0, dur = float(t0.ravel()[0]), float(dur.ravel()[0])
     ph = block.phase
     return PhaseSolution(
@@ -139,7 +139,7 @@ def _phase_solution(block, w, x) -> PhaseSolution:
         t0 + block.taus() * dur,
         {n: X[i].copy() for i, n in enumerate(ph.states)},
         {n: U[i].copy() for i, n in enumerate(ph.controls)},
-        {n: O[i].copy() for i, n in enumerate(block.output_names)},
+        {n: outs[i].copy() for i, n in enumerate(block.output_names)},
     )
 
 

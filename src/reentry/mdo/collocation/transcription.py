@@ -205,13 +205,13 @@ class _PhaseBlock:
 
     def path_constraints(self, nlp: _NLP) -> None:
         """Path bounds on outputs at every collocation point, scaled by their limits."""
-        O = self.ordered(self.O, self.Om)
+        outs = self.ordered(self.O, self.Om)
         for name, (lo, hi) in self.phase.path.items():
             if name not in self.output_names:
                 raise ValueError(f"phase {self.phase.name}: path constraint on unknown output {name!r}")
             i = self.output_names.index(name)
             s = self.phase.scales.get(name) or max((abs(v) for v in (lo, hi) if np.isfinite(v)), default=1.0)
-            nlp.constraint(f"{self.phase.name}.path.{name}", O[i, :] / s, lo / s, hi / s)
+            nlp.constraint(f"{self.phase.name}.path.{name}", outs[i, :] / s, lo / s, hi / s)
 
     def rate_limits(self, nlp: _NLP) -> None:
         """|u_{j+1} − u_j| ≤ limit · Δt between consecutive collocation points (linear in T)."""

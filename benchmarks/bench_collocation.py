@@ -1,0 +1,107 @@
+"""Collocation benchmark: Betts's Space Shuttle maximum-crossrange entry (tests/validation/
+test_betts_shuttle_crossrange.py) at 100 and 400 Hermite–Simpson intervals through
+:mod:`reentry.mdo.collocation`, beside a hand-written minimal CasADi transcription of the same problem
+(same equations, separated Hermite–Simpson, same scaling idea, same IPOPT settings) in the same run.
+Prints NLP size, iterations, solve time and the optimum of each. dymos is not installed in this
+environment (it needs OpenMDAO and pyoptsparse or cyipopt), so it is not compared here.
+
+    .venv/bin/python benchmarks/bench_collocation.py [INTERVALS ...]
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "validation"))
+import test_betts_shuttle_crossrange as betts
+
+from reentry.mdo.collocation import solve
+
+DEG = np.pi / 180
+
+
+def hand_written(n: int):
+    """Minimal separated Hermite–Simpson transcription written directly in CasADi (states h, θ, V,
+    γ, ψ scaled by hand; the longitude and constant mass dropped as they do not feed back)."""
+    x = ca.SX.sym("x", 5)
+    u = ca.SX.sym("u", 2)
+    sc = np.array([1e5, 1.0, 1e4, 0.1, 1.0])
+    h, lat, v, gam, psi = x[0] * sc[0], x[1], x[2] * sc[2], x[3] * sc[3], x[4]
+    r = betts.RE + h
+    rho = betts.RHO0 * ca.exp(-h / betts.HR)
+    cl, cd = betts.betts_aero(0.0, u[0])
+    k = 0.5 * rho * v * v * betts.AREA / betts.MASS
+    g = betts.MU / r**2
+    f = ca.vertcat(
+        v * ca.sin(gam), v * ca.cos(gam) * ca.cos(psi) / r, -k * cd - g * ca.sin(gam),
+        (k * cl * ca.cos(u[1]) - g * ca.cos(gam) + v * v * ca.cos(gam) / r) / v,
+        k * cl * ca.sin(u[1]) / (v * ca.cos(gam)) + v * ca.cos(gam) * ca.sin(psi) * ca.tan(lat) / r,
+    ) / sc  # fmt: skip
+    fun = ca.Function("f", [x, u], [f])
+    X, Xm = ca.MX.sym("X", 5, n + 1), ca.MX.sym("Xm", 5, n)
+    U, Um = ca.MX.sym("U", 2, n + 1), ca.MX.sym("Um", 2, n)
+    T = ca.MX.sym("T")
+    F, Fm = fun.map(n + 1)(X, U), fun.map(n)(Xm, Um)
+    hk = T * 2000.0 / n
+    g_mid = Xm - 0.5 * (X[:, :-1] + X[:, 1:]) - hk / 8 * (F[:, :-1] - F[:, 1:])
+    g_def = X[:, 1:] - X[:, :-1] - hk / 6 * (F[:, :-1] + 4 * Fm + F[:, 1:])
+    ft = betts.FT
+    x0 = np.array([260_000 * ft / sc[0], 0.0, 25_600 * ft / sc[2], -1 * DEG / sc[3], 90 * DEG])
+    xf = np.array([80_000 * ft / sc[0], 2_500 * ft / sc[2], -5 * DEG / sc[3]])
+    g = ca.vertcat(ca.vec(g_mid), ca.vec(g_def), X[:, 0] - x0, X[[0, 2, 3], -1] - xf)
+    w = ca.vertcat(ca.vec(X), ca.vec(Xm), ca.vec(U), ca.vec(Um), T)
+    tau = np.linspace(0, 1, 2 * n + 1)
+    xg = np.array(
+        [np.interp(tau, [0, 1], [a, b]) for a, b in zip(x0, [xf[0], 25 * DEG, xf[1], xf[2], 10 * DEG])]
+    )
+    ug = np.array([np.full(tau.size, 17.4 * DEG), np.interp(tau, [0, 1], [-75 * DEG, 0.0])])
+    w0 = np.concatenate(
+        [xg[:, ::2].ravel("F"), xg[:, 1::2].ravel("F"), ug[:, ::2].ravel("F"), ug[:, 1::2].ravel("F"), [1.0]]
+    )
+    lo_x, hi_x = (
+        np.array([0, -89 * DEG, 0.01, -89 * DEG / sc[3], -np.inf]),
+        np.array([3.0, 89 * DEG, 1.0, 89 * DEG / sc[3], np.inf]),
+    )
+    lo_u, hi_u = np.array([-90 * DEG, -89 * DEG]), np.array([90 * DEG, 1 * DEG])
+    lbw = np.concatenate([np.tile(lo_x, 2 * n + 1), np.tile(lo_u, 2 * n + 1), [0.25]])
+    ubw = np.concatenate([np.tile(hi_x, 2 * n + 1), np.tile(hi_u, 2 * n + 1), [2.0]])
+    opts = {"expand": True, "print_time": False, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.tol": 1e-8}
+    solver = ca.nlpsol("hand", "ipopt", {"x": w, "f": -X[1, -1], "g": g}, opts)
+    t = time.perf_counter()
+    sol = solver(x0=w0, lbx=lbw, ubx=ubw, lbg=0, ubg=0)
+    elapsed = time.perf_counter() - t
+    st = solver.stats()
+    return (
+        w.shape[0],
+        g.shape[0],
+        st["iter_count"],
+        elapsed,
+        -float(sol["f"]) / DEG,
+        float(sol["x"][-1]) * 2000.0,
+        st["return_status"],
+    )
+    # fmt: skip
+
+
+def main(sizes=(100, 400)) -> None:
+    print(f"{'intervals':>9} {'who':>13} {'variables':>9} {'constraints':>11} {'iters':>5} {'solve_s':>8} "
+          f"{'theta_f_deg':>12} {'t_f_s':>9} status")  # fmt: skip
+    for n in sizes:
+        res = solve(betts.problem(n, False))
+        ph = res.phase("entry")
+        print(f"{n:>9} {'reentry':>13} {res.size.variables:>9} {res.size.constraints:>11} {res.iterations:>5} "
+              f"{res.solve_time:>8.2f} {ph.final('latitude') / DEG:>12.6f} {ph.duration:>9.3f} {res.status}")  # fmt: skip
+        nv, nc, it, el, lat, tf, status = hand_written(n)
+        print(
+            f"{n:>9} {'hand-written':>13} {nv:>9} {nc:>11} {it:>5} {el:>8.2f} {lat:>12.6f} {tf:>9.3f} {status}"
+        )
+    print("Betts (2010) §6.1: theta_f = 34.1412 deg, t_f = 2008.59 s. dymos: not installed, not compared.")
+
+
+if __name__ == "__main__":
+    main(tuple(int(a) for a in sys.argv[1:]) or (100, 400))
