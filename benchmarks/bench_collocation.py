@@ -37,11 +37,16 @@ def hand_written(n: int):
     cl, cd = betts.betts_aero(0.0, u[0])
     k = 0.5 * rho * v * v * betts.AREA / betts.MASS
     g = betts.MU / r**2
-    f = ca.vertcat(
-        v * ca.sin(gam), v * ca.cos(gam) * ca.cos(psi) / r, -k * cd - g * ca.sin(gam),
-        (k * cl * ca.cos(u[1]) - g * ca.cos(gam) + v * v * ca.cos(gam) / r) / v,
-        k * cl * ca.sin(u[1]) / (v * ca.cos(gam)) + v * ca.cos(gam) * ca.sin(psi) * ca.tan(lat) / r,
-    ) / sc  # fmt: skip
+    f = (
+        ca.vertcat(
+            v * ca.sin(gam),
+            v * ca.cos(gam) * ca.cos(psi) / r,
+            -k * cd - g * ca.sin(gam),
+            (k * cl * ca.cos(u[1]) - g * ca.cos(gam) + v * v * ca.cos(gam) / r) / v,
+            k * cl * ca.sin(u[1]) / (v * ca.cos(gam)) + v * ca.cos(gam) * ca.sin(psi) * ca.tan(lat) / r,
+        )
+        / sc
+    )
     fun = ca.Function("f", [x, u], [f])
     X, Xm = ca.MX.sym("X", 5, n + 1), ca.MX.sym("Xm", 5, n)
     U, Um = ca.MX.sym("U", 2, n + 1), ca.MX.sym("Um", 2, n)
@@ -57,7 +62,10 @@ def hand_written(n: int):
     w = ca.vertcat(ca.vec(X), ca.vec(Xm), ca.vec(U), ca.vec(Um), T)
     tau = np.linspace(0, 1, 2 * n + 1)
     xg = np.array(
-        [np.interp(tau, [0, 1], [a, b]) for a, b in zip(x0, [xf[0], 25 * DEG, xf[1], xf[2], 10 * DEG])]
+        [
+            np.interp(tau, [0, 1], [a, b])
+            for a, b in zip(x0, [xf[0], 25 * DEG, xf[1], xf[2], 10 * DEG], strict=True)
+        ]
     )
     ug = np.array([np.full(tau.size, 17.4 * DEG), np.interp(tau, [0, 1], [-75 * DEG, 0.0])])
     w0 = np.concatenate(
@@ -85,20 +93,24 @@ def hand_written(n: int):
         float(sol["x"][-1]) * 2000.0,
         st["return_status"],
     )
-    # fmt: skip
 
 
 def main(sizes=(100, 400)) -> None:
-    print(f"{'intervals':>9} {'who':>13} {'variables':>9} {'constraints':>11} {'iters':>5} {'solve_s':>8} "
-          f"{'theta_f_deg':>12} {'t_f_s':>9} status")  # fmt: skip
+    print(
+        f"{'intervals':>9} {'who':>13} {'variables':>9} {'constraints':>11} {'iters':>5} {'solve_s':>8} "
+        f"{'theta_f_deg':>12} {'t_f_s':>9} status"
+    )
     for n in sizes:
         res = solve(betts.problem(n, False))
         ph = res.phase("entry")
-        print(f"{n:>9} {'reentry':>13} {res.size.variables:>9} {res.size.constraints:>11} {res.iterations:>5} "
-              f"{res.solve_time:>8.2f} {ph.final('latitude') / DEG:>12.6f} {ph.duration:>9.3f} {res.status}")  # fmt: skip
+        print(
+            f"{n:>9} {'reentry':>13} {res.size.variables:>9} {res.size.constraints:>11} {res.iterations:>5} "
+            f"{res.solve_time:>8.2f} {ph.final('latitude') / DEG:>12.6f} {ph.duration:>9.3f} {res.status}"
+        )
         nv, nc, it, el, lat, tf, status = hand_written(n)
         print(
-            f"{n:>9} {'hand-written':>13} {nv:>9} {nc:>11} {it:>5} {el:>8.2f} {lat:>12.6f} {tf:>9.3f} {status}"
+            f"{n:>9} {'hand-written':>13} {nv:>9} {nc:>11} {it:>5} {el:>8.2f} {lat:>12.6f} {tf:>9.3f} "
+            f"{status}"
         )
     print("Betts (2010) §6.1: theta_f = 34.1412 deg, t_f = 2008.59 s. dymos: not installed, not compared.")
 

@@ -42,7 +42,7 @@ def problem(intervals: int) -> Problem:
             np.array([0.0, 2.0]),
             {"x": np.array([0.0, DX]), "y": np.array([10.0, 10.0 - DY])},
             {"theta": np.array([0.1, 1.7])},
-        ),  # fmt: skip
+        ),
         initial={"x": 0.0, "y": 10.0, "v": 0.0},
         final={"x": DX, "y": 10.0 - DY},
         control_bounds={"theta": (0.0, np.pi)},

@@ -55,12 +55,16 @@ def limits_of(case: CaseFile) -> tuple[EntryLimits, float | None]:
         q_max = heat_flux_limit(t_max, material(th.nose_material if th else "RCC").emissivity)
     d = np.radians
     lim = EntryLimits(
-        heat_flux_max=q_max, load_factor_max=n_max, dynamic_pressure_max=spec.max_dynamic_pressure_Pa,
-        alpha=(d(spec.alpha_min_deg), d(spec.alpha_max_deg)), bank=(-d(spec.bank_max_deg), d(spec.bank_max_deg)),
+        heat_flux_max=q_max,
+        load_factor_max=n_max,
+        dynamic_pressure_max=spec.max_dynamic_pressure_Pa,
+        alpha=(d(spec.alpha_min_deg), d(spec.alpha_max_deg)),
+        bank=(-d(spec.bank_max_deg), d(spec.bank_max_deg)),
         alpha_rate=None if spec.alpha_rate_max_deg_s is None else d(spec.alpha_rate_max_deg_s),
         bank_rate=None if spec.bank_rate_max_deg_s is None else d(spec.bank_rate_max_deg_s),
-        final_speed=spec.final_speed_m_s, final_altitude=(spec.final_altitude_min_m, spec.final_altitude_max_m),
-    )  # fmt: skip
+        final_speed=spec.final_speed_m_s,
+        final_altitude=(spec.final_altitude_min_m, spec.final_altitude_max_m),
+    )
     return lim, q_max
 
 
@@ -82,9 +86,18 @@ def run_trajopt(
     guided = simulate(fi.model, fi.initial, fi.guidance, fi.planet, fi.atmosphere, fi.stop, fi.options)
     lim, q_max = limits_of(case)
     problem, model = entry_problem(
-        fi.model, fi.initial, fi.planet, fi.atmosphere, vehicle.nose_radius, lim, guided, spec.objective,
-        intervals or spec.intervals, fi.options.gravity, fi.options.rotation,
-    )  # fmt: skip
+        fi.model,
+        fi.initial,
+        fi.planet,
+        fi.atmosphere,
+        vehicle.nose_radius,
+        lim,
+        guided,
+        spec.objective,
+        intervals or spec.intervals,
+        fi.options.gravity,
+        fi.options.rotation,
+    )
     method = TRANSCRIPTIONS[transcription or spec.transcription]
     opts = SolverOptions(method, max_iterations=spec.max_iterations, print_level=print_level)
     result = solve(problem, opts)
@@ -93,9 +106,16 @@ def run_trajopt(
     rei = None
     if result.success:
         smooth = VehicleModel(fi.model.mass, fi.model.reference_area, model.aero.numpy, name=fi.model.name)
-        rei = reintegrate(ph, model.dynamics, smooth, fi.planet, fi.atmosphere, fi.options.gravity,
-                          fi.options.rotation)  # fmt: skip
+        rei = reintegrate(
+            ph, model.dynamics, smooth, fi.planet, fi.atmosphere, fi.options.gravity, fi.options.rotation
+        )
     i = int(np.argmax(guided.speed <= lim.final_speed)) if np.any(guided.speed <= lim.final_speed) else -1
-    _, cr = downrange_crossrange(e.longitude, e.latitude, e.heading, ph.states["longitude"][-1],
-                                 ph.states["latitude"][-1], fi.planet.radius)  # fmt: skip
+    _, cr = downrange_crossrange(
+        e.longitude,
+        e.latitude,
+        e.heading,
+        ph.states["longitude"][-1],
+        ph.states["latitude"][-1],
+        fi.planet.radius,
+    )
     return TrajoptRun(result, rei, guided, float(guided.crossrange[i]), float(cr), q_max)

@@ -30,8 +30,12 @@ def _summary(run) -> dict:
     s["heat_flux_limit_W_m2"] = run.heat_flux_limit
     if run.reintegration is not None:
         r = run.reintegration
-        s["reintegration"] = {"position_defect_m": r.position_defect, "range_m": r.range,
-                              "relative_defect": r.relative_defect, "speed_defect_m_s": r.speed_defect}  # fmt: skip
+        s["reintegration"] = {
+            "position_defect_m": r.position_defect,
+            "range_m": r.range,
+            "relative_defect": r.relative_defect,
+            "speed_defect_m_s": r.speed_defect,
+        }
     return s
 
 
@@ -42,8 +46,9 @@ def _cmd_trajopt(args: argparse.Namespace) -> int:
     if args.nodes is not None and args.nodes < 2:
         raise UserError("--nodes must be at least 2")
     case = load(args.problem)
-    run = run_trajopt(case, args.problem.parent, str(args.problem), args.nodes, args.transcription,
-                      5 if args.verbose else 0)  # fmt: skip
+    run = run_trajopt(
+        case, args.problem.parent, str(args.problem), args.nodes, args.transcription, 5 if args.verbose else 0
+    )
     summary = _summary(run)
     if args.output is not None:
         args.output.mkdir(parents=True, exist_ok=True)

@@ -86,8 +86,15 @@ def entry_problem(
         raise TypeError("entry_problem needs the vehicle's aerodynamics as a TableAero")
     dyn = SphericalRotating.of(planet, gravity, rotation)
     air = SmoothAtmosphere.of(atmosphere, (-2000.0, initial.altitude + 10_000.0))
-    model = EntryModel(dyn, vehicle.reference_area, SmoothAero.of(vehicle.aero), air.density,
-                       air.speed_of_sound, nose_radius, planet.g0)  # fmt: skip
+    model = EntryModel(
+        dyn,
+        vehicle.reference_area,
+        SmoothAero.of(vehicle.aero),
+        air.density,
+        air.speed_of_sound,
+        nose_radius,
+        planet.g0,
+    )
     v = np.asarray(guess.speed)
     below = np.nonzero(v <= limits.final_speed)[0]
     t_end = float(guess.time[below[0]]) if below.size else float(guess.time[-1])
@@ -98,8 +105,11 @@ def entry_problem(
     side = np.sign(float(crossrange_sine({k: g.states[k][-1] for k in ("longitude", "latitude")}, n))) or 1.0
     g = Guess(g.time, g.states, {**g.controls, "bank": -side * np.abs(g.controls["bank"])})
     path = {}
-    for name, lim in (("heat_flux", limits.heat_flux_max), ("load_factor", limits.load_factor_max),
-                      ("dynamic_pressure", limits.dynamic_pressure_max)):  # fmt: skip
+    for name, lim in (
+        ("heat_flux", limits.heat_flux_max),
+        ("load_factor", limits.load_factor_max),
+        ("dynamic_pressure", limits.dynamic_pressure_max),
+    ):
         if lim is not None:
             path[name] = (-np.inf, lim)
     rates = {k: r for k, r in (("alpha", limits.alpha_rate), ("bank", limits.bank_rate)) if r is not None}
@@ -112,15 +122,28 @@ def entry_problem(
         duration=(0.3 * t_end, 3.0 * t_end),
         guess=g,
         initial=dict(zip(STATE_NAMES, map(float, dyn.initial(initial, vehicle.mass)), strict=True)),
-        final={"speed": limits.final_speed, "radius": (r0 + limits.final_altitude[0], r0 + limits.final_altitude[1])},
-        state_bounds={"radius": (r0, r0 + initial.altitude + 20_000.0), "speed": (100.0, 2.0 * initial.speed),
-                      "flight_path_angle": (-np.pi / 3, np.pi / 6), "latitude": (-1.5, 1.5)},
+        final={
+            "speed": limits.final_speed,
+            "radius": (r0 + limits.final_altitude[0], r0 + limits.final_altitude[1]),
+        },
+        state_bounds={
+            "radius": (r0, r0 + initial.altitude + 20_000.0),
+            "speed": (100.0, 2.0 * initial.speed),
+            "flight_path_angle": (-np.pi / 3, np.pi / 6),
+            "latitude": (-1.5, 1.5),
+        },
         control_bounds={"alpha": limits.alpha, "bank": limits.bank},
         rate_limits=rates,
         path=path,
-        scales={"mass": vehicle.mass, "longitude": 1.0, "latitude": 1.0, "heading": 1.0, "flight_path_angle": 0.1},
+        scales={
+            "mass": vehicle.mass,
+            "longitude": 1.0,
+            "latitude": 1.0,
+            "heading": 1.0,
+            "flight_path_angle": 0.1,
+        },
         intervals=intervals,
-    )  # fmt: skip
+    )
     return Problem((phase,), _objective(objective, initial, g)), model
 
 
@@ -132,6 +155,12 @@ def _objective(name: str, initial: EntryState, guess) -> Objective:
     n = plane_normal(initial)
     end = {"longitude": guess.states["longitude"][-1], "latitude": guess.states["latitude"][-1]}
     side = 1.0 if float(crossrange_sine(end, n)) >= 0.0 else -1.0
-    return Objective(lambda e: side * crossrange_sine(
-        {"longitude": e.final("entry", "longitude"), "latitude": e.final("entry", "latitude")}, n
-    ), maximize=True)  # fmt: skip
+    return Objective(
+        lambda e: (
+            side
+            * crossrange_sine(
+                {"longitude": e.final("entry", "longitude"), "latitude": e.final("entry", "latitude")}, n
+            )
+        ),
+        maximize=True,
+    )
