@@ -196,11 +196,14 @@ def solve_mesh(mesh: Mesh, options: PotentialOptions) -> Mesh:
     if mesh.n_panels > MAX_DENSE_PANELS:
         # the coarsened solve is opt-in: measured, it moves the glider's C_L by 3-10 % and gives wrong
         # coefficients on the Starship union, so it is never chosen silently
+        # the mesh does not know its family, so the hint names every family's resolution parameters
         raise InputError(
-            "panel_size_m",
+            "mesh",
             f"the panel method's dense matrix for {mesh.n_panels} panels is too large (limit "
-            f"{MAX_DENSE_PANELS}); use a coarser mesh, or set solve_panels to solve on a coarsened copy "
-            "(experimental: coefficients change by several percent)",
+            f"{MAX_DENSE_PANELS}); use a coarser mesh (the family's resolution parameter: a larger "
+            "panel_size_m, or a smaller n_theta / fin_resolution / wing_resolution, whichever it has), "
+            "or set solve_panels to solve on a coarsened copy (experimental: coefficients change by "
+            "several percent)",
         )
     return mesh
 

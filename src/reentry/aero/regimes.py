@@ -18,6 +18,8 @@ Per-Mach-band overrides force one regime on a band (``potential`` needs M below 
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -183,7 +185,9 @@ class MultiRegimeModel:
         h10 = t * (1.0 - t) ** 2
         h01 = t * t * (3.0 - 2.0 * t)
         h11 = t * t * (t - 1.0)
-        return h00 * v1 + h10 * span * d1 + h01 * v2 + h11 * span * d2
+        out = h00 * v1 + h10 * span * d1 + h01 * v2 + h11 * span * d2
+        _check_blend(c, out, v1, v2, self.reference, (m1, m2))
+        return out
 
     def surface_cp(self, mach: float, alpha: float, sideslip: float = 0.0) -> FloatArray:
         """Per-panel C_p (P,) at one flight condition in its regime (panel method or inclination); the
@@ -227,7 +231,46 @@ class MultiRegimeModel:
                     conditions.altitude[idx],
                 )
                 out[idx] = fn(sub)
-        return AeroCoefficients.from_body(conditions, out, self.reference)
+        result = AeroCoefficients.from_body(conditions, out, self.reference)
+        if self.mesh.is_closed:
+            _check_drag(result, which)
+        return result
+
+
+def _check_drag(c: AeroCoefficients, regimes: NDArray[np.str_]) -> None:
+    """Self-check: a closed body has positive drag in every regime; warn (one line) where it has not."""
+    cd = c.CD
+    bad = np.nonzero(np.isfinite(cd) & (cd <= 0.0))[0]
+    if bad.size:
+        k = int(bad[np.argmin(cd[bad])])
+        warnings.warn(
+            f"aero self-check: C_D = {cd[k]:.3g} <= 0 on a closed body at Mach {c.conditions.mach[k]:g}, "
+            f"alpha {np.degrees(c.conditions.alpha[k]):.3g} deg ({regimes[k]} regime; "
+            f"{bad.size} condition(s)): check the base model (base_wake / base_tags)",
+            stacklevel=3,
+        )
+
+
+#: how far the blended L/D may leave the range of its two boundary values, as a fraction of the larger
+#: boundary |L/D| (a C¹ cubic between two monotone ends overshoots a little; a spike is more)
+BLEND_LD_OVERSHOOT = 0.25
+
+
+def _check_blend(c: FlightConditions, out, v1, v2, reference: Reference, band) -> None:
+    """Self-check of the transonic blend: the blended L/D stays near the range of the two regimes'
+    boundary values (no spike between them); warn (one line) where it does not."""
+    ld, ld1, ld2 = (AeroCoefficients.from_body(c, v, reference).L_over_D for v in (out, v1, v2))
+    lo, hi = np.minimum(ld1, ld2), np.maximum(ld1, ld2)
+    margin = BLEND_LD_OVERSHOOT * np.maximum(np.maximum(np.abs(ld1), np.abs(ld2)), 0.1)
+    spike = np.isfinite(ld) & ((ld > hi + margin) | (ld < lo - margin))
+    if spike.any():
+        k = int(np.nonzero(spike)[0][0])
+        warnings.warn(
+            f"aero self-check: the transonic blend gives L/D {ld[k]:.3g} at Mach {c.mach[k]:g}, alpha "
+            f"{np.degrees(c.alpha[k]):.3g} deg, outside its ends' {ld1[k]:.3g} (Mach {band[0]:g}) and "
+            f"{ld2[k]:.3g} (Mach {band[1]:g}): the regimes disagree in slope",
+            stacklevel=4,
+        )
 
 
 __all__ = [

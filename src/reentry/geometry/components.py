@@ -232,13 +232,16 @@ def union(
     reference: Reference | None = None,
     symmetric: bool = False,
     mirror_tags: dict[str, str] | None = None,
+    z_mirror_tags: dict[str, str] | None = None,
 ) -> Mesh:
     """Boolean union of closed parts into one closed triangulated surface, keeping each panel's tag.
 
     Computed in double precision by manifold3d; the zero-area triangles that can appear where surfaces
     cross are removed by edge flips (:func:`flip_slivers`), which keep the surface closed. With
     ``symmetric`` (parts mirror-symmetric about y = 0) the result is made exactly symmetric by
-    :func:`symmetrized` (kept as computed if that fails).
+    :func:`symmetrized` (kept as computed if that fails); with ``z_mirror_tags`` too (parts also
+    mirror-symmetric about z = 0, tags renamed by it on the mirrored half, e.g. a cruciform's fins) it is
+    made symmetric about z = 0 first, so that at α = β = 0 no normal force comes from the triangulation.
 
     manifold3d merges and re-triangulates coplanar neighbours that share a ``face_id`` (version 4 does so
     over the whole surface, 3.x only where the boolean cuts). So that the input panels survive wherever
@@ -300,6 +303,8 @@ def union(
     tris_out = np.asarray(out.tri_verts, dtype=np.intp)
     mesh = flip_slivers(Mesh(verts, tris_out, remap[fid], tuple(names[i] for i in used), reference))
     if symmetric:
+        if z_mirror_tags is not None:
+            mesh = symmetrized(mesh, z_mirror_tags, axis=2) or mesh
         sym = symmetrized(mesh, mirror_tags)
         if sym is not None:
             return sym
@@ -422,27 +427,28 @@ def box(
 
 
 def symmetrized(
-    mesh: Mesh, mirror_tags: dict[str, str] | None = None, tolerance: float = 1e-9
+    mesh: Mesh, mirror_tags: dict[str, str] | None = None, tolerance: float = 1e-9, axis: int = 1
 ) -> Mesh | None:
-    """Mirror image of the y >= 0 half of ``mesh`` joined to it, so that a nominally symmetric vehicle
-    is exactly symmetric (a boolean union triangulates its two sides differently). On the mirrored half
-    tags are renamed by ``mirror_tags`` (default: a ``right`` suffix becomes ``left``). None when the
-    halves do not close (a panel crosses the symmetry plane)."""
+    """Mirror image of the y >= 0 half of ``mesh`` joined to it (z >= 0 with ``axis`` 2), so that a
+    nominally symmetric vehicle is exactly symmetric (a boolean union triangulates its two sides
+    differently). On the mirrored half tags are renamed by ``mirror_tags`` (default: for y a ``right``
+    suffix becomes ``left``; for z no renaming). None when the halves do not close (a panel crosses the
+    symmetry plane)."""
     size = float(np.max(np.ptp(mesh.vertices, axis=0)))
-    y = mesh.vertices[:, 1]
+    y = mesh.vertices[:, axis]
     v = mesh.vertices.copy()
-    v[np.abs(y) <= tolerance * size, 1] = 0.0
+    v[np.abs(y) <= tolerance * size, axis] = 0.0
     mesh = Mesh(v, mesh.panels, mesh.tag_ids, mesh.tag_names, mesh.reference)
-    corner_y = v[mesh.panels, 1]
+    corner_y = v[mesh.panels, axis]
     right = np.all(corner_y >= 0.0, axis=1) & np.any(corner_y > 0.0, axis=1)
     crossing = np.any(corner_y > 0.0, axis=1) & np.any(corner_y < 0.0, axis=1)
     on_plane = np.all(corner_y == 0.0, axis=1)
     if crossing.any() or on_plane.any():
         return None
     half = mesh.subset(right)
-    if mirror_tags is None:
+    if mirror_tags is None and axis == 1:
         mirror_tags = {t: t[: -len("right")] + "left" for t in half.tag_names if t.endswith("right")}
-    other = half.mirrored(1).retagged(mirror_tags)
+    other = half.mirrored(axis).retagged(mirror_tags or {})
     out = merge([half, other], mesh.reference).welded(tolerance)
     if not (out.is_closed and out.is_consistently_oriented):
         return None

@@ -115,12 +115,26 @@ def build_launcher(p: LauncherParameters) -> Mesh:
         return parts[0].with_reference(ref)
     # mirror image (y -> -y) of the fin at roll angle a is at pi - a: symmetric when that is a fin too
     angles = [math.radians(p.fin_roll_deg) + 2.0 * math.pi * k / p.fin_count for k in range(p.fin_count)]
+    mapping = _mirror_fins(angles, math.pi)
+    # and its image z -> -z is at -a: a cruciform (or X) is symmetric about z = 0 too
+    z_mapping = _mirror_fins(angles, 0.0)
+    return union(
+        parts,
+        ref,
+        symmetric=len(mapping) == p.fin_count,
+        mirror_tags=mapping,
+        z_mirror_tags=z_mapping if len(z_mapping) == p.fin_count else None,
+    )
+
+
+def _mirror_fins(angles: list[float], plane: float) -> dict[str, str]:
+    """Fin tags paired by the mirror that maps roll angle a to ``plane`` − a (π: y → −y, 0: z → −z)."""
     mapping = {}
     for k, a in enumerate(angles):
         for j, b in enumerate(angles):
-            if abs(math.remainder(math.pi - a - b, 2.0 * math.pi)) < 1e-9:
+            if abs(math.remainder(plane - a - b, 2.0 * math.pi)) < 1e-9:
                 mapping[f"fin_{k + 1}"] = f"fin_{j + 1}"
-    return union(parts, ref, symmetric=len(mapping) == p.fin_count, mirror_tags=mapping)
+    return mapping
 
 
 def launcher_radii(p: LauncherParameters) -> tuple[None, float | None]:
