@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 OUT ?= out
 
-.PHONY: demo test lint bench clean
+.PHONY: demo test lint docs bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -35,6 +35,12 @@ lint: $(VENV)/.installed-test
 	$(BIN)/lint-imports
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
+
+# the reference pages generated from the case-file schemas, the parser and the docstrings, then the site
+# (build/site/), warnings as errors
+docs: $(VENV)/.installed-test
+	$(BIN)/python docs/gen_reference.py
+	$(BIN)/mkdocs build --strict -f docs/mkdocs.yml
 
 bench: $(VENV)/.installed
 	for f in benchmarks/bench_*.py; do $(BIN)/python $$f || exit 1; done

@@ -87,19 +87,39 @@ def plot_stable_alpha_vs_xcg(
 
 
 def plot_trim_families(families, path: str | Path, title: str = "") -> Path:
-    """Iso-trim control families (002 Fig. 8) and the lift/drag they give (002 Fig. 9)."""
+    """Iso-trim control families (002 Fig. 8) and the lift/drag they give (002 Fig. 9). Every trimmed
+    setting is marked (an isolated one too); a family with no trim in the database's control range is
+    named in the legend as such, and an axes with none says so."""
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(13, 5))
-    for fam in families:
+    drawn = 0
+    for i, fam in enumerate(families):
+        ok = np.isfinite(fam.second_values)
         label = f"α = {np.degrees(fam.alpha):.0f}°"
-        a1.plot(fam.first_values, fam.second_values, label=label)
-        a2.plot(fam.CD, fam.CL, ".-", label=label)
+        if not ok.any():
+            # an empty entry in the legend, so the family asked for is not silently missing
+            a1.plot([], [], "x", color=f"C{i}", label=f"{label}: no trim in the control range")
+            continue
+        drawn += 1
+        a1.plot(fam.first_values, fam.second_values, "o-", ms=3, color=f"C{i}", label=label)
+        a2.plot(fam.CD[ok], fam.CL[ok], "o-", ms=3, color=f"C{i}", label=label)
+    first = families[0].first if families else "first control"
+    second = families[0].second if families else "second control"
     if families:
-        a1.set_xlabel(families[0].first)
-        a1.set_ylabel(families[0].second + " trimming")
+        v = np.concatenate([np.asarray(f.first_values, dtype=float) for f in families])
+        a1.set_xlim(np.nanmin(v), np.nanmax(v))
+    a1.set_xlabel(f"{first} (control swept)")
+    a1.set_ylabel(f"{second} trimming at α")
+    a1.set_title("iso-trim control settings")
     a2.set_xlabel("C_D")
     a2.set_ylabel("C_L")
+    a2.set_title("lift/drag modulation along each family")
     for a in (a1, a2):
         a.grid(alpha=0.3)
-        a.legend()
+        if drawn == 0:
+            a.text(0.5, 0.5, "no trimmed setting", transform=a.transAxes, ha="center", va="center")
+    if families:
+        a1.legend(fontsize=8)
+    if drawn:
+        a2.legend(fontsize=8)
     fig.suptitle(title or "control settings at iso-equilibrium α and the lift/drag modulation")
     return _save(fig, path)
