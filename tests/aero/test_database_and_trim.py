@@ -292,3 +292,41 @@ def test_pool_workers_end_with_their_parent(tmp_path):
                 alive.discard(pid)
         time.sleep(0.1)
     assert not alive
+
+
+def test_file_follows_cf_conventions_without_a_nan_axis(starship_db, tmp_path):
+    import xarray as xr
+
+    path = starship_db.save(tmp_path / "cf.nc", provenance={"history": "reentry aerodb v.toml g.toml"})
+    with xr.open_dataset(path, engine="scipy") as ds:
+        assert "altitude_m" not in ds.dims and "altitude_m" not in ds.coords
+        assert ds.attrs["Conventions"] == "CF-1.8" and ds.attrs["history"] == "reentry aerodb v.toml g.toml"
+        assert ds.attrs["reentry_version"] and ds.attrs["source"].startswith("reentry ")
+        for name in [*ds.coords, *ds.data_vars]:
+            assert ds[name].attrs["units"] and ds[name].attrs["long_name"], name
+            assert not np.any(np.isnan(ds[name].values)), name
+        assert ds["alpha"].attrs["units"] == "rad" and ds["front_fin_deg"].attrs["units"] == "degree"
+        cl = ds["CL"].sel(front_fin_deg=0.0, rear_fin_deg=0.0, mach=10.0, beta=0.0)
+        cl = cl.sel(alpha=np.radians(40.0), method="nearest")
+    ctl = {"front_fin_deg": 0.0, "rear_fin_deg": 0.0}
+    assert float(cl) == pytest.approx(starship_db.interpolate(10.0, np.radians(40.0), 0.0, ctl)["CL"])
+    assert "Conventions" not in starship_db.attrs  # the file's form, not the database's
+    back = AeroDatabase.load(path)
+    assert list(back.dataset["CN"].dims) == list(starship_db.dataset["CN"].dims)
+    np.testing.assert_array_equal(back.dataset["CN"].values, starship_db.dataset["CN"].values)
+    assert back.interpolate(10.0, np.radians(40.0), 0.0, ctl)["CL"] == pytest.approx(float(cl))
+
+
+def test_file_with_an_altitude_axis_keeps_it(tmp_path):
+    import xarray as xr
+
+    grid = Grid((6.0,), tuple(np.radians([0.0, 10.0])), altitude=(20e3, 60e3))
+    db = build_database(FamilyBuilder("capsule", {"n_theta": 16}), grid, MN, progress=False)
+    path = db.save(tmp_path / "alt.nc")
+    with xr.open_dataset(path, engine="scipy") as ds:
+        assert ds["CD"].sel(altitude_m=60e3).shape == ds["CD"].sel(altitude_m=20e3).shape
+        assert ds["altitude_m"].attrs["units"] == "m"
+    back = AeroDatabase.load(path)
+    assert back.interpolate(6.0, 0.0, 0.0, {}, altitude=40e3)["CD"] == pytest.approx(
+        db.interpolate(6.0, 0.0, 0.0, {}, altitude=40e3)["CD"]
+    )

@@ -55,21 +55,14 @@ def _builds(family: str, values: dict) -> None:
     assert mesh.is_closed and mesh.is_consistently_oriented and mesh.volume > 0.0
 
 
-#: open: these primitives' cross-parameter rules (ogive length >= radius, sphere-cone base beyond the
-#: tangency radius, capsule R_m <= R_n ...) are raised by the builder as MeshError, not by a ``check``
-#: as ParameterError naming the parameter
-BUILDER_RULES = {"sphere_cone", "ogive", "capsule"}
-FAMILY_CASES = [
-    pytest.param(f, marks=pytest.mark.xfail(strict=True, reason="rule in the builder, see above"))
-    if f in BUILDER_RULES
-    else f
-    for f in FAMILIES
-]
+FAMILY_CASES = list(FAMILIES)
 
 
 @pytest.mark.parametrize("family", FAMILY_CASES)
 def test_every_value_inside_the_bounds_builds(family):
-    @settings(max_examples=4, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
+    @settings(
+        max_examples=4, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.filter_too_much]
+    )
     @given(_values(family))
     def check(values):
         _builds(family, values)
@@ -89,3 +82,4 @@ def test_every_value_inside_the_bounds_builds(family):
 )
 def test_starship_union_at_thin_thick_and_fine_fins(values):
     _builds("starship", values)
+

@@ -75,3 +75,27 @@ def test_unknown_format_and_missing_file(tmp_path):
         write_mesh(capsule(n_theta=8), tmp_path / "a.ply")
     with pytest.raises(MeshError, match="no such file"):
         read_mesh(tmp_path / "none.stl")
+
+
+def test_vtu_names_its_tags_and_scalars_inside_the_file(tmp_path):
+    from reentry.geometry.io import read_vtu_field_data
+
+    mesh = capsule(n_theta=16)
+    path = write_mesh(mesh, tmp_path / "c.vtu", field_data={"mach": 10.0, "alpha_rad": 0.5})
+    assert not (tmp_path / "c.vtu.tags").exists()
+    assert read_mesh(path).tag_names == mesh.tag_names
+    assert read_vtu_field_data(path) == {"mach": 10.0, "alpha_rad": 0.5}
+    with pytest.raises(MeshError, match="field data"):
+        write_mesh(mesh, tmp_path / "c.obj", field_data={"mach": 10.0})
+
+
+def test_vtu_of_before_reads_its_names_from_the_side_file(tmp_path):
+    import re
+
+    mesh = capsule(n_theta=16)
+    path = write_mesh(mesh, tmp_path / "old.vtu")
+    path.write_text(re.sub(r"<FieldData>.*?</FieldData>\n", "", path.read_text(), flags=re.S))
+    assert "tag:" not in path.read_text()
+    assert read_mesh(path).tag_names == ("tag_0", "tag_1", "tag_2", "tag_3")
+    (tmp_path / "old.vtu.tags").write_text("\n".join(mesh.tag_names) + "\n")
+    assert read_mesh(path).tag_names == mesh.tag_names

@@ -137,7 +137,7 @@ def test_trajectory_records_the_case_atmosphere(tmp_path):
     for name in ("temperature", "pressure", "speed_of_sound", "viscosity", "density"):
         np.testing.assert_allclose(getattr(tr, name), getattr(air, name), rtol=1e-12)
     header = tr.to_csv(tmp_path / "t.csv").read_text().splitlines()[0].split(",")
-    assert {"temperature", "pressure", "speed_of_sound", "viscosity"} <= set(header)
+    assert {"temperature_K", "pressure_Pa", "speed_of_sound_m_s", "viscosity_Pa_s"} <= set(header)
     import xarray as xr
 
     with xr.open_dataset(tr.to_netcdf(tmp_path / "t.nc"), engine="scipy") as ds:

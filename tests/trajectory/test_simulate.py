@@ -93,7 +93,7 @@ def test_heating_and_derived_quantities(tmp_path):
         np.testing.assert_allclose(ds["altitude"].values, tr.altitude)
         assert ds.attrs["stop_reason"] == "Mach threshold"
     csv = tr.to_csv(tmp_path / "t.csv")
-    assert csv.read_text().splitlines()[0].startswith("time,radius,longitude")
+    assert csv.read_text().splitlines()[0].startswith("time_s,radius_m,longitude_rad")
 
 
 def test_table_aero_and_thrust_burn_mass():

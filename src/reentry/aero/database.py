@@ -144,11 +144,16 @@ class AeroDatabase:
         """The sideslip axis, shape (n_beta,) [rad]."""
         return np.asarray(self.dataset["beta"].values, dtype=float)
 
-    def save(self, path: str | Path) -> Path:
-        """netCDF (classic format through scipy; no netCDF4 library needed), α and β in radians."""
+    def save(self, path: str | Path, provenance: Mapping[str, str] | None = None) -> Path:
+        """netCDF (classic format through scipy; no netCDF4 library needed) following the CF conventions
+        (:func:`cf_dataset`): α and β in radians (``units = "rad"``), a ``units`` and ``long_name`` on
+        every variable, and no altitude axis when the grid has none. ``provenance`` (e.g. ``history``:
+        the command, ``grid_hash_sha256``) is added to the file's attributes, not to the database."""
         path = Path(path)
+        ds = cf_dataset(self.dataset)
+        ds.attrs.update({k: str(v) for k, v in (provenance or {}).items()})
         with atomic_path(path) as tmp:
-            self.dataset.to_netcdf(tmp, engine="scipy")
+            ds.to_netcdf(tmp, engine="scipy")
         return path
 
     @classmethod
@@ -168,7 +173,7 @@ class AeroDatabase:
             raise InputError(
                 "", f"{path}: not a reentry aerodynamic database (missing {missing or 'metadata'})"
             )
-        return cls(_angles_in_radians(ds))
+        return cls(_angles_in_radians(_with_altitude_axis(ds)))
 
     def to_csv(self, path: str | Path) -> Path:
         """One row per grid point; α and β in degrees (columns ``alpha_deg``, ``beta_deg``)."""
@@ -253,6 +258,58 @@ class AeroDatabase:
                 raise InputError("", f"control {k!r} is a database axis: give its value")
             query[k] = controls[k]
         return query
+
+
+LONG_NAMES = {
+    "mach": "free-stream Mach number",
+    "alpha": "angle of attack",
+    "beta": "angle of sideslip",
+    "altitude_m": "geometric altitude",
+    "CA": "axial force coefficient (body axes)",
+    "CY": "side force coefficient (body axes)",
+    "CN": "normal force coefficient (body axes)",
+    "Cl": "rolling moment coefficient about the moment reference point",
+    "Cm": "pitching moment coefficient about the moment reference point",
+    "Cn": "yawing moment coefficient about the moment reference point",
+    "CL": "lift coefficient (wind axes)",
+    "CD": "drag coefficient (wind axes)",
+    "CS": "side force coefficient (wind axes)",
+}
+
+
+def cf_dataset(ds):
+    """``ds`` as written to a file: CF-1.8 attributes (``Conventions``, ``title``, ``source``; ``units``
+    and ``long_name`` on every coordinate and variable; control axes in their own units, degrees for a
+    ``*_deg`` name) and, when the grid has no altitude (the single NaN value the in-memory dataset uses
+    so that every database has the same axes), no altitude axis at all: a NaN coordinate breaks
+    ``.sel`` in other tools. :meth:`AeroDatabase.load` restores it."""
+    alt = ds["altitude_m"].values if "altitude_m" in ds.dims else np.array([0.0])
+    if alt.size == 1 and np.isnan(alt[0]):
+        ds = ds.squeeze("altitude_m", drop=True)
+    ds = ds.copy()
+    for name in [*ds.coords, *ds.data_vars]:
+        if name in LONG_NAMES:
+            units = UNITS.get(name, "1")
+            ds[name].attrs.update(units=units, long_name=LONG_NAMES[name])
+        else:  # a control axis: a family parameter
+            units = "degree" if str(name).endswith("_deg") else "1"
+            ds[name].attrs.update(units=units, long_name=f"control setting {name} (vehicle-family parameter)")
+    ds.attrs.update(
+        Conventions="CF-1.8",
+        title="reentry aerodynamic database",
+        source=f"reentry {ds.attrs.get('reentry_version', __version__)}",
+    )
+    return ds
+
+
+def _with_altitude_axis(ds):
+    """A dataset read from a file without an altitude axis (no altitude in its grid) given back the
+    single-NaN axis of the in-memory form, as the last dimension of every coefficient."""
+    if "altitude_m" in ds.dims:
+        return ds
+    ds = ds.expand_dims({"altitude_m": [np.nan]}, axis=-1)
+    ds["altitude_m"].attrs.update(units="m", long_name=LONG_NAMES["altitude_m"])
+    return ds
 
 
 def _angles_in_radians(ds):

@@ -22,6 +22,7 @@ from reentry.cli.common import (
     print_pairs,
     print_table,
 )
+from reentry.cli.progress import command_line, wanted, working
 
 
 def register(sub) -> None:
@@ -157,7 +158,8 @@ def _cmd_aero(args: argparse.Namespace) -> int:
     if regimes is None:
         coeffs = inclination_coefficients(mesh, cond, model, friction)
     else:
-        coeffs = multi.coefficients(cond)
+        with working(wanted(args.json), f"{case.vehicle.name}: panel method on {mesh.n_panels} panels"):
+            coeffs = multi.coefficients(cond)
     if args.xcg_m is not None:
         p = coeffs.moment_point
         coeffs = coeffs.about((args.xcg_m, p[1], p[2]))
@@ -168,7 +170,8 @@ def _cmd_aero(args: argparse.Namespace) -> int:
         if args.vtu.suffix.lower() != ".vtu":
             raise UserError(f"--vtu {args.vtu}: expected a .vtu file")
         cp = multi.surface_cp(float(cond.mach[0]), float(cond.alpha[0]), float(cond.beta[0]))
-        write_mesh(mesh, args.vtu, fields={"cp": cp})
+        flight = {"mach": cond.mach[0], "alpha_rad": cond.alpha[0], "beta_rad": cond.beta[0]}
+        write_mesh(mesh, args.vtu, fields={"cp": cp}, field_data=flight)
     if args.plot is not None:
         from reentry.report.aero_plot import plot_coefficients
 
@@ -249,7 +252,8 @@ def _cmd_aerodb(args: argparse.Namespace) -> int:
     )
     # axis sizes under the grid file's names (alpha_deg, beta_deg); the file itself holds radians
     dims = {ANGLE_DIMS_DEG.get(k, k): int(v) for k, v in db.dataset.sizes.items()}
-    out = {"database": str(db.save(args.output)), "dims": dims}
+    prov = {"history": command_line(), "grid_file": str(args.grid), "grid_hash_sha256": file_hash(args.grid)}
+    out = {"database": str(db.save(args.output, prov)), "dims": dims}
     if args.csv is not None:
         out["csv"] = str(db.to_csv(args.csv))
     if args.json:

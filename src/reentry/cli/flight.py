@@ -16,6 +16,7 @@ from reentry.cli.common import (
     print_pairs,
     print_table,
 )
+from reentry.cli.progress import file_provenance, wanted, working
 
 
 def register(sub) -> None:
@@ -42,13 +43,16 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     from reentry.cases.flight import run_simulation
 
     case = load(args.case)
-    tr = run_simulation(case, args.case.parent, str(args.case), parse_overrides(args.overrides))
+    with working(wanted(args.json), f"simulating {args.case.name}"):
+        tr = run_simulation(case, args.case.parent, str(args.case), parse_overrides(args.overrides))
     summary = tr.summary()
     if args.output is not None:
         suffix = args.output.suffix.lower()
         if suffix not in (".nc", ".csv"):
             raise UserError(f"-o {args.output}: expected a .nc or .csv file")
-        summary["output"] = str(tr.to_netcdf(args.output) if suffix == ".nc" else tr.to_csv(args.output))
+        prov = file_provenance(args.case)
+        written = tr.to_netcdf(args.output, prov) if suffix == ".nc" else tr.to_csv(args.output)
+        summary["output"] = str(written)
     if args.plots is not None:
         from reentry.report.trajectory_plot import plot_trajectory
 
@@ -66,7 +70,8 @@ def _cmd_montecarlo(args: argparse.Namespace) -> int:
     if args.n < 1:
         raise UserError("-n must be at least 1")
     case = load(args.case)
-    res = run_monte_carlo(case, args.case.parent, args.n, args.seed, str(args.case))
+    with working(wanted(args.json), f"{args.n} dispersed entries of {args.case.name}"):
+        res = run_monte_carlo(case, args.case.parent, args.n, args.seed, str(args.case))
     stats = {"runs": args.n, "seed": args.seed, **res.statistics()}
     if args.plot is not None:
         from reentry.report.trajectory_plot import plot_footprint

@@ -7,6 +7,7 @@ import json
 from pathlib import Path
 
 from reentry.cli.common import UserError, add_set, case_mesh, load, load_vehicle, parse_overrides
+from reentry.cli.progress import wanted, working
 
 ATMOSPHERE_KEYS = {
     "altitude_m": "altitude",
@@ -213,7 +214,8 @@ def _cmd_profile(args: argparse.Namespace) -> int:
     from reentry.cases.profile import run_profile
 
     case = load(args.case)
-    res = run_profile(case, args.case.parent, args.out)
+    with working(wanted(args.json), f"profile of {args.case.name}"):
+        res = run_profile(case, args.case.parent, args.out)
     if args.json:
         print(res.summary_json.read_text(), end="")
         return 0

@@ -17,6 +17,7 @@ from reentry.cli.common import (
     print_table,
     warn,
 )
+from reentry.cli.progress import wanted, working
 
 
 def register(sub) -> None:
@@ -60,7 +61,8 @@ def _cmd_heating(args: argparse.Namespace) -> int:
     case = load(args.case)
     if args.vtu is not None and args.vtu.suffix.lower() != ".vtu":
         raise UserError(f"--vtu {args.vtu}: expected a .vtu file")
-    h = run_heating(case, args.case.parent, str(args.case), parse_overrides(args.overrides))
+    with working(wanted(args.json), f"heating along {args.case.name}"):
+        h = run_heating(case, args.case.parent, str(args.case), parse_overrides(args.overrides))
     summary = h.summary()
     summary["thermal_defaults"] = case.thermal is None
     if case.thermal is None:

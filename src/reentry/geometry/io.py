@@ -4,9 +4,12 @@ ParaView through meshio.
 
 Tags: ASCII STL writes one named ``solid`` per tag and reads them back; OBJ one group (``g``) per tag
 (meshio reads the geometry, the group names are taken from the face lines); Cart3D keeps integer component
-IDs and VTU an integer ``tag`` cell array, with the names in a ``FILE.tags`` text file beside them
-(without it names come back as ``component_<id>`` / ``tag_<id>``). Binary STL carries no tags (one tag
-``body`` on reading). STL and Cart3D hold triangles only: quadrilaterals are
+IDs and VTU an integer ``tag`` cell array. VTU also names its tags inside the file, as field data: one
+integer array ``tag:<name>`` holding that tag's id per tag (ParaView lists them under Field Data), beside
+any scalars given as ``field_data`` (e.g. the Mach number and α of a C_p field). Cart3D keeps the names
+in a ``FILE.tags`` text file beside it, as VTU files of before did (still read: field data first, then
+the side file; without either, names come back as ``component_<id>`` / ``tag_<id>``). Binary STL
+carries no tags (one tag ``body`` on reading). STL and Cart3D hold triangles only: quadrilaterals are
 split in two on writing.
 """
 
@@ -70,13 +73,15 @@ def write_mesh(
     fmt: str | None = None,
     binary: bool = True,
     fields: Mapping[str, ArrayLike] | None = None,
+    field_data: Mapping[str, float] | None = None,
 ) -> Path:
     """Write ``mesh`` to ``path`` (format from the suffix unless ``fmt``). ``binary`` selects binary STL;
-    ``fields`` (VTU only) are per-panel arrays, shape (M,) or (M, k)."""
+    ``fields`` (VTU only) are per-panel arrays, shape (M,) or (M, k); ``field_data`` (VTU only) are
+    named scalars of the whole file (units in the name: ``mach``, ``alpha_rad``)."""
     path = Path(path)
     f = _format(path, fmt)
-    if fields and f != "vtu":
-        raise MeshError(f"{path}: per-panel fields can only be written to VTU")
+    if (fields or field_data) and f != "vtu":
+        raise MeshError(f"{path}: per-panel fields and field data can only be written to VTU")
     if f == "stl":
         _write_stl(mesh, path, binary)
     elif f == "obj":
@@ -85,6 +90,7 @@ def write_mesh(
         _write_tri(mesh, path)
     else:
         _write_meshio(mesh, path, "vtu", fields)
+        _add_field_data(path, mesh.tag_names, field_data or {})
     return path
 
 
@@ -195,7 +201,6 @@ def _write_meshio(mesh: Mesh, path: Path, fmt: str, fields: Mapping[str, ArrayLi
                 raise MeshError(f"{path}: field {k!r} has {arr.shape[0]} values for {mesh.n_panels} panels")
             data[k] = arr
         cell_data = {k: [np.asarray(v)[a:b] for a, b, _ in runs] for k, v in data.items()}
-        _write_tag_names(path, mesh.tag_names)
     meshio.Mesh(mesh.vertices, cells, cell_data=cell_data).write(str(path), file_format=fmt)
 
 
@@ -217,10 +222,44 @@ def _read_meshio(path: Path, fmt: str) -> Mesh:
     if not panels:
         raise MeshError(f"{path}: holds no triangle or quadrilateral cells")
     ids = np.concatenate(tag_ids)
-    names = _read_tag_names(
-        path, [f"tag_{i}" for i in range(int(ids.max()) + 1)] if tag_data is not None else ["body"]
-    )
+    default = [f"tag_{i}" for i in range(int(ids.max()) + 1)] if tag_data is not None else ["body"]
+    inside = {int(v[0]): k[len(TAG_PREFIX) :] for k, v in m.field_data.items() if k.startswith(TAG_PREFIX)}
+    if inside:
+        names = [inside.get(i, n) for i, n in enumerate(default)]
+    else:  # a file of before: names in the side file, if any
+        names = _read_tag_names(path, default)
     return Mesh(m.points[:, :3], np.concatenate(panels), ids, tuple(names)).welded()
+
+
+#: field-data arrays of a VTU file naming its tags: ``tag:<name>`` = the tag's integer id
+TAG_PREFIX = "tag:"
+
+
+def _add_field_data(path: Path, tag_names: tuple[str, ...], scalars: Mapping[str, float]) -> None:
+    """Insert a ``FieldData`` block (the tag names, then ``scalars``) into a VTU file meshio wrote:
+    meshio 5 writes no field data to VTU."""
+    from xml.sax.saxutils import quoteattr
+
+    def array(kind: str, name: str, value: str) -> str:
+        head = f'<DataArray type="{kind}" Name={quoteattr(name)} NumberOfTuples="1" format="ascii">'
+        return f"{head}{value}</DataArray>"
+
+    rows = [array("Int64", f"{TAG_PREFIX}{n}", str(i)) for i, n in enumerate(tag_names)]
+    rows += [array("Float64", k, repr(float(v))) for k, v in scalars.items()]
+    text = path.read_text()
+    head = "<UnstructuredGrid>"
+    if head not in text:
+        raise MeshError(f"{path}: unexpected VTU layout; cannot add field data")
+    block = "\n".join(["<FieldData>", *rows, "</FieldData>"])
+    path.write_text(text.replace(head, f"{head}\n{block}", 1))
+
+
+def read_vtu_field_data(path: str | Path) -> dict[str, float]:
+    """The named scalars of a VTU file (its field data other than the tag names)."""
+    import meshio
+
+    m = meshio.read(str(path), file_format="vtu")
+    return {k: float(np.ravel(v)[0]) for k, v in m.field_data.items() if not k.startswith(TAG_PREFIX)}
 
 
 def read_vtu_fields(path: str | Path) -> dict[str, np.ndarray]:

@@ -4,13 +4,16 @@ and files (netCDF, CSV)."""
 from __future__ import annotations
 
 import json
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
 
+from reentry import __version__
 from reentry.constants import G0
+from reentry.files import atomic_path
 from reentry.planet import Planet, downrange_crossrange
 from reentry.trajectory.dynamics import Planar
 from reentry.trajectory.state import Controls, EntryState
@@ -19,18 +22,39 @@ from reentry.trajectory.system import FlightSystem, hold
 FloatArray = NDArray[np.float64]
 
 
+def wrap_over_pole(longitude, latitude, heading) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """The same points and directions with latitude in [−π/2, π/2] [rad].
+
+    The spherical equations of motion carry latitude on through a pole (φ = 89° + 2° integrates to 91°);
+    (λ, φ, ψ) with φ in ((2k−1)π/2, (2k+1)π/2) is the point (λ + kπ, (−1)^k (φ − kπ)) with heading
+    ψ + kπ, since both local north and east reverse across the pole. Points that crossed no pole are
+    returned unchanged; for those that did, longitude is put in (−π, π] and heading in [0, 2π).
+    """
+    lon = np.array(longitude, dtype=float)
+    lat = np.array(latitude, dtype=float)
+    psi = np.array(heading, dtype=float)
+    k = np.round(lat / np.pi)
+    crossed = k != 0
+    if np.any(crossed):
+        lat = np.where(crossed, np.where(k % 2 == 0, 1.0, -1.0) * (lat - k * np.pi), lat)
+        lon = np.where(crossed, np.pi - np.mod(np.pi - (lon + k * np.pi), 2.0 * np.pi), lon)
+        psi = np.where(crossed, np.mod(psi + k * np.pi, 2.0 * np.pi), psi)
+    return lon, lat, psi
+
+
 @dataclass(frozen=True)
 class Trajectory:
     """Time histories (arrays of length n, SI units, radians) and the stop reason.
 
     States: radius, longitude, latitude, speed (planet-relative), flight_path_angle, heading, mass.
-    Derived: altitude, mach, density, dynamic_pressure, drag_acceleration, lift_acceleration,
-    load_factor (total aerodynamic + thrust, in g), load_factor_normal / load_factor_axial (body axes, g),
-    lift_to_drag, downrange / crossrange [m] relative to the initial great circle, heat_flux [W/m^2]
-    (NaN without a heating model). Air along the path from the case's atmosphere (names as
-    :class:`~reentry.atmosphere.AtmosphereState`): temperature [K], pressure [Pa], speed_of_sound [m/s],
-    viscosity (dynamic) [Pa s]. Controls as flown (recorded by the integrator, not recomputed): alpha,
-    bank [rad], throttle, and deflections (keyed by control name; see
+    Latitude is in [−π/2, π/2]: a path over a pole has its longitude move by π and its heading turn by π
+    there (:func:`wrap_over_pole`). Derived: altitude, mach, density, dynamic_pressure, drag_acceleration,
+    lift_acceleration, load_factor (total aerodynamic + thrust, in g), load_factor_normal /
+    load_factor_axial (body axes, g), lift_to_drag, downrange / crossrange [m] relative to the initial
+    great circle, heat_flux [W/m^2] (NaN without a heating model). Air along the path from the case's
+    atmosphere (names as :class:`~reentry.atmosphere.AtmosphereState`): temperature [K], pressure [Pa],
+    speed_of_sound [m/s], viscosity (dynamic) [Pa s]. Controls as flown (recorded by the integrator, not
+    recomputed): alpha, bank [rad], throttle, and deflections (keyed by control name; see
     :class:`~reentry.trajectory.state.Controls` for their units).
     """
 
@@ -107,6 +131,7 @@ class Trajectory:
         g, tg = self._peak("load_factor")
         q, tq = self._peak("dynamic_pressure")
         hf, th = self._peak("heat_flux")
+        lon, lat, _ = wrap_over_pole(self.longitude[-1], self.latitude[-1], self.heading[-1])
         return {
             "stop_reason": self.stop_reason,
             "flight_time_s": float(self.time[-1]),
@@ -121,8 +146,8 @@ class Trajectory:
             "final_altitude_m": float(self.altitude[-1]),
             "final_speed_m_s": float(self.speed[-1]),
             "final_mach": float(self.mach[-1]),
-            "final_latitude_deg": float(np.degrees(self.latitude[-1])),
-            "final_longitude_deg": float(np.degrees(self.longitude[-1])),
+            "final_latitude_deg": float(np.degrees(lat)),
+            "final_longitude_deg": float(np.degrees(lon)),
             "final_mass_kg": float(self.mass[-1]),
         }
 
@@ -131,31 +156,110 @@ class Trajectory:
         cols |= {f"deflection_{k}": v for k, v in self.deflections.items()}
         return cols
 
-    def to_netcdf(self, path: str | Path) -> Path:
+    def to_netcdf(self, path: str | Path, provenance: Mapping[str, str] | None = None) -> Path:
+        """netCDF (classic, scipy backend) following the CF-1.8 conventions: ``units`` and ``long_name``
+        on every variable (:data:`SERIES_UNITS`; angles in radians, ``units = "rad"``), and
+        ``latitude_deg`` / ``longitude_deg`` in degrees_north / degrees_east for tools that map them.
+        ``provenance`` (e.g. ``history``: the command, ``case_hash_sha256``) is added to the attributes.
+        Written to a temporary file renamed over ``path`` when complete."""
         import xarray as xr
 
         path = Path(path)
         cols = self._columns()
-        ds = xr.Dataset(
-            {k: ("time", v) for k, v in cols.items() if k != "time"},
-            coords={"time": self.time},
-            attrs={
-                "stop_reason": self.stop_reason,
-                "summary": json.dumps(self.summary()),
-                "units": "SI, angles in radians",
-            },
-        )
-        ds.to_netcdf(path, engine="scipy")
+        data = {k: ("time", v, _cf(k)) for k, v in cols.items() if k != "time"}
+        data["latitude_deg"] = ("time", np.degrees(self.latitude), _DEGREES["latitude"])
+        data["longitude_deg"] = ("time", np.degrees(self.longitude), _DEGREES["longitude"])
+        attrs = {
+            "Conventions": "CF-1.8",
+            "title": "reentry trajectory",
+            "source": f"reentry {__version__}",
+            "reentry_version": __version__,
+            "stop_reason": self.stop_reason,
+            "summary": json.dumps(self.summary()),
+            "units": "SI, angles in radians",
+        }
+        attrs |= {k: str(v) for k, v in (provenance or {}).items()}
+        ds = xr.Dataset(data, coords={"time": ("time", self.time, _cf("time"))}, attrs=attrs)
+        with atomic_path(path) as tmp:
+            ds.to_netcdf(tmp, engine="scipy")
         return path
 
     def to_csv(self, path: str | Path) -> Path:
+        """One row per recorded time; each column header is the name with its unit (``time_s``,
+        ``latitude_rad``, ``load_factor_g``…; :data:`SERIES_UNITS`). Written atomically."""
         path = Path(path)
         cols = self._columns()
-        header = ",".join(cols)
-        np.savetxt(
-            path, np.column_stack(list(cols.values())), delimiter=",", header=header, comments="", fmt="%.10g"
-        )
+        header = ",".join(_csv_header(k) for k in cols)
+        with atomic_path(path) as tmp:
+            np.savetxt(
+                tmp,
+                np.column_stack(list(cols.values())),
+                delimiter=",",
+                header=header,
+                comments="",
+                fmt="%.10g",
+            )
         return path
+
+
+#: unit (UDUNITS spelling, "1" for dimensionless) and long name of every recorded series
+SERIES_UNITS: dict[str, tuple[str, str]] = {
+    "time": ("s", "time since the entry interface"),
+    "radius": ("m", "distance from the planet's centre"),
+    "longitude": ("rad", "geocentric longitude"),
+    "latitude": ("rad", "geocentric latitude, in [-pi/2, pi/2]"),
+    "speed": ("m s-1", "planet-relative speed"),
+    "flight_path_angle": ("rad", "planet-relative flight-path angle, positive climbing"),
+    "heading": ("rad", "planet-relative heading, clockwise from north"),
+    "mass": ("kg", "vehicle mass"),
+    "altitude": ("m", "altitude above the spherical planet"),
+    "mach": ("1", "Mach number"),
+    "density": ("kg m-3", "air density"),
+    "dynamic_pressure": ("Pa", "dynamic pressure"),
+    "drag_acceleration": ("m s-2", "drag acceleration"),
+    "lift_acceleration": ("m s-2", "lift acceleration"),
+    "load_factor": ("1", "total aerodynamic and thrust load factor, in g"),
+    "load_factor_normal": ("1", "body-axis normal load factor, in g"),
+    "load_factor_axial": ("1", "body-axis axial load factor, in g"),
+    "lift_to_drag": ("1", "lift-to-drag ratio"),
+    "downrange": ("m", "downrange along the initial great circle"),
+    "crossrange": ("m", "crossrange from the initial great circle, positive left"),
+    "heat_flux": ("W m-2", "stagnation-point heat flux (NaN without a heating model)"),
+    "temperature": ("K", "air temperature"),
+    "pressure": ("Pa", "air pressure"),
+    "speed_of_sound": ("m s-1", "speed of sound"),
+    "viscosity": ("Pa s", "air dynamic viscosity"),
+    "alpha": ("rad", "angle of attack as flown"),
+    "bank": ("rad", "bank angle as flown, positive lift to the right"),
+    "throttle": ("1", "throttle setting in [0, 1]"),
+}
+_DEGREES = {
+    "latitude": {"units": "degrees_north", "standard_name": "latitude", "long_name": "geocentric latitude"},
+    "longitude": {"units": "degrees_east", "standard_name": "longitude", "long_name": "geocentric longitude"},
+}
+_CSV_UNITS = {"m s-1": "m_s", "kg m-3": "kg_m3", "m s-2": "m_s2", "W m-2": "W_m2", "Pa s": "Pa_s"}
+
+
+def _cf(name: str) -> dict[str, str]:
+    """``units`` and ``long_name`` of a column; a deflection's unit from its control name (a ``*_deg``
+    control in degrees, ``trimmed`` a flag, any other in radians: see :class:`Controls`)."""
+    if name in SERIES_UNITS:
+        units, long_name = SERIES_UNITS[name]
+        return {"units": units, "long_name": long_name}
+    control = name.removeprefix("deflection_")
+    units = "degree" if control.endswith("_deg") else "1" if control == "trimmed" else "rad"
+    return {"units": units, "long_name": f"control {control} as flown"}
+
+
+def _csv_header(name: str) -> str:
+    """A CSV column name with its unit: ``time_s``, ``speed_m_s``, ``load_factor_g``; dimensionless
+    columns and names that already end in their unit (``deflection_elevon_deg``) as they are."""
+    units = _cf(name)["units"]
+    if name.startswith("load_factor"):
+        return f"{name}_g"
+    if units == "1" or name.endswith("_deg"):
+        return name
+    return f"{name}_{_CSV_UNITS.get(units, units)}"
 
 
 def stack_controls(parts: list[Controls]) -> Controls:
@@ -205,14 +309,15 @@ def build_trajectory(
     total = np.sqrt(normal**2 + axial**2 + f.side**2)
     with np.errstate(divide="ignore", invalid="ignore"):
         ld = np.where(f.drag > 0, f.lift / f.drag, np.nan)
+    lon, lat, psi = wrap_over_pole(s.longitude, s.latitude, s.heading)
     return Trajectory(
         time=np.asarray(times, float),
         radius=np.asarray(s.radius, float),
-        longitude=np.asarray(s.longitude, float),
-        latitude=np.asarray(s.latitude, float),
+        longitude=lon,
+        latitude=lat,
         speed=s.speed,
         flight_path_angle=s.flight_path_angle,
-        heading=np.asarray(s.heading, float),
+        heading=psi,
         mass=s.mass,
         altitude=s.altitude,
         mach=s.mach,

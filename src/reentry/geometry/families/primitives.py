@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from reentry.errors import MeshError, ParameterError
 from reentry.geometry import primitives as p
 from reentry.geometry.families.base import Family, FamilyParameters, parameter
 
@@ -29,6 +30,13 @@ class SphereConeParameters(FamilyParameters):
     base_radius_m: float = parameter(1.0, gt=0.0, le=1e3, doc="base radius [m], > nose tangency radius")
     n_theta: int = parameter(32, ge=3, le=1024, doc="panels around the circumference")
 
+    def check(self) -> None:
+        tangency = self.nose_radius_m * math.cos(math.radians(self.half_angle_deg))
+        if self.base_radius_m <= tangency:
+            raise ParameterError(
+                "base_radius_m", f"{self.base_radius_m} must exceed the nose tangency radius {tangency:.6g}"
+            )
+
 
 @dataclass(frozen=True)
 class CylinderParameters(FamilyParameters):
@@ -42,6 +50,12 @@ class OgiveParameters(FamilyParameters):
     length_m: float = parameter(3.0, gt=0.0, le=1e3, doc="ogive length [m]")
     base_radius_m: float = parameter(0.5, gt=0.0, le=1e3, doc="base radius [m]")
     n_theta: int = parameter(32, ge=3, le=1024, doc="panels around the circumference")
+
+    def check(self) -> None:
+        if self.length_m < self.base_radius_m:
+            raise ParameterError(
+                "length_m", f"a tangent ogive needs length_m {self.length_m} >= base_radius_m"
+            )
 
 
 @dataclass(frozen=True)
@@ -76,6 +90,15 @@ class CapsuleParameters(FamilyParameters):
     rear_length_m: float = parameter(2.662, gt=0.0, le=1e3, doc="conical afterbody axial length [m]")
     rear_angle_deg: float = parameter(33.0, gt=0.0, lt=90.0, doc="afterbody half-angle from the axis [deg]")
     n_theta: int = parameter(48, ge=3, le=1024, doc="panels around the circumference")
+
+    def check(self) -> None:
+        try:
+            p.capsule_shape(
+                self.nose_radius_m, self.max_radius_m, self.shoulder_radius_m, self.rear_length_m,
+                math.radians(self.rear_angle_deg),
+            )  # fmt: skip
+        except MeshError as exc:  # the shape's rules name their parameter first
+            raise ParameterError(str(exc).split()[0], str(exc)) from None
 
 
 def _sharp(_q) -> tuple[None, None]:
