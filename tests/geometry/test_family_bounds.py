@@ -82,4 +82,3 @@ def test_every_value_inside_the_bounds_builds(family):
 )
 def test_starship_union_at_thin_thick_and_fine_fins(values):
     _builds("starship", values)
-
