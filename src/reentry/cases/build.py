@@ -63,9 +63,13 @@ def case_key(source: str, prefix: str) -> Iterator[None]:
         raise CaseFileError(source, key, exc.message) from None
 
 
-def atmosphere(spec: AtmosphereSpec, base_dir: str | Path = ".") -> Atmosphere:
+def atmosphere(
+    spec: AtmosphereSpec, base_dir: str | Path = ".", top_needed_m: float | None = None
+) -> Atmosphere:
     """The atmosphere a case file asks for, with its density dispersion applied (``table_file``
-    relative to ``base_dir``, the case file's folder)."""
+    relative to ``base_dir``, the case file's folder). A table that ends below ``top_needed_m`` (the
+    entry altitude of a flight) is refused: above its top a tabulated atmosphere would be clamped to its
+    last row, giving a dense upper atmosphere (a table ending at 50 km: 15.6 g at t = 0)."""
     atm: Atmosphere
     if spec.model == "us76":
         atm = US76_ATMOSPHERE
@@ -74,6 +78,13 @@ def atmosphere(spec: AtmosphereSpec, base_dir: str | Path = ".") -> Atmosphere:
     else:
         assert spec.table_file is not None  # enforced by the schema
         atm = TabulatedAtmosphere.from_csv(Path(base_dir) / spec.table_file)
+        top = atm.altitude_range[1]
+        if top_needed_m is not None and top < top_needed_m:
+            raise InputError(
+                "table_file",
+                f"{spec.table_file}: the table ends at {top:g} m, below the entry altitude "
+                f"{top_needed_m:g} m (mission.entry.altitude_m); extend the table to cover the flight",
+            )
     if spec.density_multiplier_profile is not None:
         prof = np.array(spec.density_multiplier_profile, dtype=float)
         table = TabulatedMultiplier(prof[:, 0], prof[:, 1] * spec.density_multiplier)
@@ -168,9 +179,21 @@ def read_aero_table(path: Path, source: str) -> TableAero:
             cl[i, j], cd[i, j] = float(r["CL"]), float(r["CD"])
     except (OSError, KeyError, ValueError) as exc:
         raise CaseFileError(source, "vehicle.aero_table_file", f"cannot read {path} ({exc})") from None
+    if not rows:
+        raise CaseFileError(source, "vehicle.aero_table_file", f"{path}: the table has no data rows")
     if np.isnan(cl).any():
         raise CaseFileError(
             source, "vehicle.aero_table_file", f"{path}: the table must fill a Mach x alpha grid"
+        )
+    if not (np.isfinite(cl).all() and np.isfinite(cd).all()):
+        raise CaseFileError(source, "vehicle.aero_table_file", f"{path}: CL and CD must be finite numbers")
+    if (cd < 0.0).any():
+        i, j = np.unravel_index(int(np.argmin(cd)), cd.shape)
+        raise CaseFileError(
+            source,
+            "vehicle.aero_table_file",
+            f"{path}: CD = {cd[i, j]:g} < 0 at Mach {mach[i]:g}, alpha {alpha[j]:g} deg "
+            "(drag cannot be negative)",
         )
     return TableAero(np.array(mach), deg2rad(alpha), cl, cd)
 
@@ -245,9 +268,14 @@ def mission(case: CaseFile, base_dir: str | Path, source: str) -> Mission:
         method=it.method, step=it.step_s, output_step=it.output_step_s, gravity=gravity,
         rotation=case.planet.rotation, planar=it.planar,
     )  # fmt: skip
-    return Mission(
-        m.name, m.entry.to_state(), guidance_design(m), stop, opt, pl, atmosphere(case.atmosphere, base_dir)
-    )
+    atm = _case_atmosphere(case, base_dir, source)
+    return Mission(m.name, m.entry.to_state(), guidance_design(m), stop, opt, pl, atm)
+
+
+def _case_atmosphere(case: CaseFile, base_dir: str | Path, source: str) -> Atmosphere:
+    """The case's atmosphere, which must cover its entry altitude (errors at ``atmosphere.<key>``)."""
+    with case_key(source, "atmosphere"):
+        return atmosphere(case.atmosphere, base_dir, case.mission.entry.altitude_m)
 
 
 def _material(spec: ThermalSpec, key: str, source: str) -> Material:

@@ -7,6 +7,14 @@ import json
 import sys
 from pathlib import Path
 
+from reentry.cli.budget import (
+    add_force,
+    check_aero,
+    check_mesh,
+    check_outputs,
+    grid_combinations,
+    grid_conditions,
+)
 from reentry.cli.common import (
     COEFFICIENT_NOISE,
     UserError,
@@ -23,6 +31,7 @@ from reentry.cli.common import (
     print_table,
 )
 from reentry.cli.progress import command_line, wanted, working
+from reentry.cli.results import check_result
 
 
 def register(sub) -> None:
@@ -58,6 +67,7 @@ def register(sub) -> None:
     ae.add_argument(
         "--vtu", type=Path, metavar="FILE.vtu", help="mesh with the per-panel C_p of the first condition"
     )
+    add_force(ae)
 
     adb = sub.add_parser("aerodb", help="build an aerodynamic database over a grid and save it (netCDF)")
     adb.add_argument("vehicle", type=Path, help="vehicle file")
@@ -68,6 +78,7 @@ def register(sub) -> None:
     adb.add_argument("--checkpoint", type=Path, help="folder for finished parts (resume after a kill)")
     add_set(adb, "override a family parameter (repeatable)")
     adb.add_argument("--json", action="store_true", help="print a JSON summary")
+    add_force(adb)
 
     tr = sub.add_parser("trim", help="pitch equilibria and their stability for a centre of mass")
     tr.add_argument("vehicle", type=Path, help="vehicle file")
@@ -112,6 +123,7 @@ def _vehicle_and_models(args: argparse.Namespace):
 
     case = load_vehicle(args.vehicle)
     overrides = parse_overrides(args.overrides)
+    check_mesh(case, overrides, getattr(args, "force", False))
     mesh = case_mesh(case, str(args.vehicle), overrides)
     model, friction = pressure_models(case.vehicle.aero)
     model = model.overridden(getattr(args, "compression", None), getattr(args, "expansion", None))
@@ -134,6 +146,7 @@ def _cmd_aero(args: argparse.Namespace) -> int:
     from reentry.aero import FlightConditions, FrictionModel, inclination_coefficients
     from reentry.cases.build import regime_options
 
+    check_outputs(("--vtu", args.vtu), ("--plot", args.plot))
     case, _, mesh, model, friction = _vehicle_and_models(args)
     if args.friction is True and friction is None:
         friction = FrictionModel(case.vehicle.aero.wall_temperature_K, case.vehicle.aero.transition_reynolds)
@@ -149,6 +162,8 @@ def _cmd_aero(args: argparse.Namespace) -> int:
         alt = np.array(parse_values(args.altitude_km, "--altitude-km")) * 1e3
     elif friction is not None:
         raise UserError("skin friction needs --altitude-km (or --no-friction)")
+    n_alt = np.size(alt)
+    check_aero(mesh.n_panels, len(mach) * alpha.size * beta.size * n_alt, args.force)
     cond = FlightConditions.grid(mach, alpha, beta, alt)
     from reentry.aero.regimes import MultiRegimeModel
 
@@ -163,7 +178,7 @@ def _cmd_aero(args: argparse.Namespace) -> int:
     if args.xcg_m is not None:
         p = coeffs.moment_point
         coeffs = coeffs.about((args.xcg_m, p[1], p[2]))
-    rows = coeffs.records()
+    rows = check_result(coeffs.records(), f"{args.vehicle}: aero")
     if args.vtu is not None:
         from reentry.geometry import write_mesh
 
@@ -211,6 +226,7 @@ def _cmd_aerodb(args: argparse.Namespace) -> int:
     from reentry.cases.build import pressure_models
     from reentry.geometry import get_family
 
+    check_outputs(("-o", args.output), ("--csv", args.csv))
     case = load_vehicle(args.vehicle)
     grid_case = load(args.grid)
     if grid_case.grid is None:
@@ -220,9 +236,11 @@ def _cmd_aerodb(args: argparse.Namespace) -> int:
     if unknown:
         raise UserError(f"{args.grid}: grid.controls.{unknown[0]}: not a parameter of family {fam.name}")
     params = {**case.vehicle.parameters, **parse_overrides(args.overrides)}
+    check_mesh(case, parse_overrides(args.overrides), args.force)
     mesh = case_mesh(case, str(args.vehicle), parse_overrides(args.overrides))
     model, friction = pressure_models(case.vehicle.aero)
     grid = build.grid(grid_case.grid)
+    check_aero(mesh.n_panels, grid_conditions(grid), args.force, grid_combinations(grid))
     regimes = _regimes_for(case.vehicle.aero, grid.mach, None)
     if (
         friction is not None

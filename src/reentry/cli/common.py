@@ -15,6 +15,8 @@ from reentry.aero.names import COMPRESSION_METHODS, EXPANSION_METHODS, REGIMES
 from reentry.errors import ReentryError
 
 EXIT_USER_ERROR = 2
+#: the most values one command-line axis (``--alpha start:stop:step``) may hold
+MAX_VALUES = 1_000_000
 
 
 class UserError(ReentryError):
@@ -99,7 +101,12 @@ def parse_values(text: str, what: str) -> list[float]:
             parts = [float(p) for p in text.split(":")]
             if len(parts) != 3 or parts[2] <= 0 or parts[1] < parts[0]:
                 raise ValueError
-            n = math.floor((parts[1] - parts[0]) / parts[2] + 1e-9) + 1
+            span = (parts[1] - parts[0]) / parts[2]
+            if not span < MAX_VALUES:  # 0:1e7:1e-2 is refused before a list of 1e9 floats is made
+                raise UserError(
+                    f"{what} {text!r}: {span + 1:.3g} values, more than the {MAX_VALUES:,} an axis may hold"
+                )
+            n = math.floor(span + 1e-9) + 1
             vals = [parts[0] + i * parts[2] for i in range(n)]
         else:
             vals = [float(p) for p in text.split(",") if p.strip()]

@@ -6,6 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
+from reentry.cli.budget import add_force, check_flight, check_mesh
 from reentry.cli.common import (
     UserError,
     add_set,
@@ -17,6 +18,8 @@ from reentry.cli.common import (
     print_table,
 )
 from reentry.cli.progress import file_provenance, wanted, working
+from reentry.cli.results import check_result
+from reentry.files import check_writable
 
 
 def register(sub) -> None:
@@ -27,6 +30,7 @@ def register(sub) -> None:
     si.add_argument("--plots", type=Path, metavar="DIR", help="folder for the standard figures")
     si.add_argument("--json", action="store_true", help="print the summary as JSON")
     add_set(si, "override a family parameter (repeatable), e.g. --set nose_radius_m=0.5")
+    add_force(si)
 
     mc = sub.add_parser("montecarlo", help="dispersed entries of a case's mission, in lockstep")
     mc.add_argument("case", type=Path, help="case file with [mission.dispersions]")
@@ -34,6 +38,7 @@ def register(sub) -> None:
     mc.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
     mc.add_argument("--plot", type=Path, metavar="FILE.png", help="footprint figure")
     mc.add_argument("--json", action="store_true", help="print the statistics as JSON")
+    add_force(mc)
 
     si.set_defaults(func=_cmd_simulate)
     mc.set_defaults(func=_cmd_montecarlo)
@@ -43,13 +48,22 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     from reentry.cases.flight import run_simulation
 
     case = load(args.case)
+    if args.output is not None:
+        if args.output.suffix.lower() not in (".nc", ".csv"):
+            raise UserError(f"-o {args.output}: expected a .nc or .csv file")
+        check_writable(args.output, "-o")
+    if args.plots is not None and not args.plots.is_dir():
+        check_writable(args.plots, "--plots")  # a folder to be made: its parent must be writable
+    overrides = parse_overrides(args.overrides)
+    check_flight(case, str(args.case), args.force)
+    check_mesh(case, overrides, args.force)
     with working(wanted(args.json), f"simulating {args.case.name}"):
-        tr = run_simulation(case, args.case.parent, str(args.case), parse_overrides(args.overrides))
-    summary = tr.summary()
+        tr = run_simulation(case, args.case.parent, str(args.case), overrides)
+    # without a nose radius (an aerodynamic-table vehicle) the flight has no heat flux to report
+    heat = ("peak_heat_flux_W_m2", "peak_heat_flux_time_s")
+    summary = check_result(tr.summary(), f"{args.case}: simulate", unavailable=heat)
     if args.output is not None:
         suffix = args.output.suffix.lower()
-        if suffix not in (".nc", ".csv"):
-            raise UserError(f"-o {args.output}: expected a .nc or .csv file")
         prov = file_provenance(args.case)
         written = tr.to_netcdf(args.output, prov) if suffix == ".nc" else tr.to_csv(args.output)
         summary["output"] = str(written)
@@ -69,7 +83,11 @@ def _cmd_montecarlo(args: argparse.Namespace) -> int:
 
     if args.n < 1:
         raise UserError("-n must be at least 1")
+    if args.plot is not None:
+        check_writable(args.plot, "--plot")
     case = load(args.case)
+    check_flight(case, str(args.case), args.force, runs=args.n)
+    check_mesh(case, None, args.force)
     with working(wanted(args.json), f"{args.n} dispersed entries of {args.case.name}"):
         res = run_monte_carlo(case, args.case.parent, args.n, args.seed, str(args.case))
     stats = {"runs": args.n, "seed": args.seed, **res.statistics()}

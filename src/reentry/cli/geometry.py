@@ -6,8 +6,10 @@ import argparse
 import json
 from pathlib import Path
 
+from reentry.cli.budget import add_force, check_mesh, check_outputs
 from reentry.cli.common import UserError, add_set, case_mesh, load, load_vehicle, parse_overrides
 from reentry.cli.progress import wanted, working
+from reentry.cli.results import check_result
 
 ATMOSPHERE_KEYS = {
     "altitude_m": "altitude",
@@ -46,6 +48,7 @@ def register(sub) -> None:
         action="store_true",
         help="list the family's parameters (value in the file, default, bounds, unit) and build nothing",
     )
+    add_force(g)
 
     a.set_defaults(func=_cmd_atmosphere)
     c.set_defaults(func=_cmd_check)
@@ -119,8 +122,12 @@ def _cmd_geometry(args: argparse.Namespace) -> int:
     case = load_vehicle(args.vehicle)
     if args.params:
         return _print_params(case, args.json)
-    mesh = case_mesh(case, str(args.vehicle), parse_overrides(args.overrides))
+    overrides = parse_overrides(args.overrides)
+    check_outputs(("--export", args.export), ("--plot", args.plot))
+    check_mesh(case, overrides, args.force)
+    mesh = case_mesh(case, str(args.vehicle), overrides)
     summary = {"vehicle": case.vehicle.name, "family": case.vehicle.family, **mesh.summary()}
+    check_result(summary, f"{args.vehicle}: geometry")
     if args.export is not None:
         summary["exported"] = str(write_mesh(mesh, args.export, binary=not args.ascii))
     if args.plot is not None:

@@ -6,6 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
+from reentry.cli.budget import add_force, check_heating, check_outputs
 from reentry.cli.common import (
     UserError,
     add_set,
@@ -18,6 +19,7 @@ from reentry.cli.common import (
     warn,
 )
 from reentry.cli.progress import wanted, working
+from reentry.cli.results import check_result
 
 
 def register(sub) -> None:
@@ -35,6 +37,7 @@ def register(sub) -> None:
     )
     he.add_argument("--json", action="store_true", help="print the summary as JSON")
     add_set(he, "override a family parameter (repeatable), e.g. --set nose_radius_m=0.5")
+    add_force(he)
 
     co = sub.add_parser("corridor", help="entry corridor of a case's vehicle along its α(V) schedule")
     co.add_argument("case", type=Path, help="case file with [vehicle], [mission] and [thermal] limits")
@@ -61,9 +64,12 @@ def _cmd_heating(args: argparse.Namespace) -> int:
     case = load(args.case)
     if args.vtu is not None and args.vtu.suffix.lower() != ".vtu":
         raise UserError(f"--vtu {args.vtu}: expected a .vtu file")
+    check_outputs(("--vtu", args.vtu), ("--plot", args.plot))
+    overrides = parse_overrides(args.overrides)
+    check_heating(case, str(args.case), overrides, args.force)
     with working(wanted(args.json), f"heating along {args.case.name}"):
-        h = run_heating(case, args.case.parent, str(args.case), parse_overrides(args.overrides))
-    summary = h.summary()
+        h = run_heating(case, args.case.parent, str(args.case), overrides)
+    summary = check_result(h.summary(), f"{args.case}: heating")
     summary["thermal_defaults"] = case.thermal is None
     if case.thermal is None:
         warn(f"{args.case}: {_default_stack(h.tps)}")

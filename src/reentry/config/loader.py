@@ -78,11 +78,13 @@ def _description(loc: tuple[Any, ...], root: type[BaseModel] = CaseFile) -> str 
 
 
 #: the parts of a pydantic error location that name a union branch or validator, not a key of the file
-_BRANCHES = ("bool", "int", "float", "str", "list[", "tuple[", "dict[", "function-", "literal[", "none")
+_BRANCHES = ("list[", "tuple[", "dict[", "function-", "literal[")
+#: branch names matched whole: a prefix match would take the key ``integration`` for the branch ``int``
+_WHOLE_BRANCHES = ("bool", "int", "float", "str", "none", "lax-or-strict", "json-or-python")
 
 
 def _is_branch(part: str) -> bool:
-    return part.startswith(_BRANCHES) or part in ("lax-or-strict", "json-or-python")
+    return part.startswith(_BRANCHES) or part in _WHOLE_BRANCHES or part.startswith(("int[", "float["))
 
 
 def _quoted(value: Any, limit: int = 60) -> str:

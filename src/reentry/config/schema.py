@@ -23,7 +23,17 @@ from reentry.aero.names import (
     METHOD_PRESETS,
     REGIMES,
 )
-from reentry.config.base import Positive, _Model
+from reentry.config.base import (
+    MAX_AXIS_VALUES,
+    Altitude,
+    Angle,
+    Bounded,
+    Drag,
+    Factor,
+    Length,
+    Speed,
+    _Model,
+)
 from reentry.config.study_spec import (
     ConstraintSpec,
     DesignVariableSpec,
@@ -47,11 +57,17 @@ class AtmosphereSpec(_Model):
     model: Literal["us76", "exponential", "table"] = Field(
         "us76", description="atmosphere model: us76, exponential or table"
     )
-    density_sea_level_kg_m3: Positive = Field(1.225, description="exponential model rho0 [kg/m^3], > 0")
-    scale_height_m: Positive = Field(7200.0, description="exponential model scale height [m], > 0")
+    density_sea_level_kg_m3: float = Field(
+        1.225, gt=0.0, le=1e3, description="exponential model rho0 [kg/m^3], 0..1e3"
+    )
+    scale_height_m: float = Field(
+        7200.0, gt=0.0, le=1e6, description="exponential model scale height [m], 0..1e6"
+    )
     table_file: str | None = Field(None, description="CSV file of the table model, relative to the case file")
-    density_multiplier: Positive = Field(1.0, description="constant density multiplier, > 0")
-    density_multiplier_profile: list[tuple[float, Positive]] | None = Field(
+    density_multiplier: float = Field(
+        1.0, ge=1e-3, le=1e3, description="constant density multiplier, 1e-3..1e3"
+    )
+    density_multiplier_profile: list[tuple[Altitude, Factor]] | None = Field(
         None, description="density multiplier profile [[altitude_m, factor], ...], altitudes increasing"
     )
 
@@ -112,30 +128,37 @@ class GuidanceSpec(_Model):
     schedule_variable: Literal["speed", "mach", "altitude"] = Field(
         "speed", description="speed, mach or altitude"
     )
-    schedule_points: list[float] = Field(default_factory=list, description="schedule abscissae (increasing)")
-    schedule_alpha_deg: list[float] = Field(
+    schedule_points: list[Bounded] = Field(
+        default_factory=list, description="schedule abscissae (increasing)"
+    )
+    schedule_alpha_deg: list[Angle] = Field(
         default_factory=list, description="α at the schedule points [deg]"
     )
-    schedule_bank_deg: list[float] | None = Field(None, description="bank at the schedule points [deg]")
-    reference_speed_m_s: list[float] = Field(default_factory=list, description="drag profile speeds [m/s]")
-    reference_drag_m_s2: list[float] = Field(default_factory=list, description="drag profile [m/s^2]")
+    schedule_bank_deg: list[Angle] | None = Field(None, description="bank at the schedule points [deg]")
+    reference_speed_m_s: list[Speed] = Field(default_factory=list, description="drag profile speeds [m/s]")
+    reference_drag_m_s2: list[Drag] = Field(default_factory=list, description="drag profile [m/s^2]")
     reference_corridor_fraction: float | None = Field(
         None,
         ge=0.0,
         le=1.0,
         description="take the reference drag this fraction of the way across the case's corridor (0..1)",
     )
-    gain_drag: float = Field(0.5, ge=0.0, description="k_d of 003 §6(c) [1/(m/s^2)]")
-    gain_hdot: float = Field(0.005, ge=0.0, description="altitude-rate damping gain [1/(m/s)]")
-    gain_alpha: float = Field(0.0, description="k_α [rad/(m/s^2)]")
+    gain_drag: float = Field(0.5, ge=0.0, le=1e3, description="k_d of 003 §6(c) [1/(m/s^2)]")
+    gain_hdot: float = Field(0.005, ge=0.0, le=1e3, description="altitude-rate damping gain [1/(m/s)]")
+    gain_alpha: float = Field(0.0, ge=-1e3, le=1e3, description="k_α [rad/(m/s^2)]")
     entry_drag_m_s2: float = Field(
         0.4903325,
         ge=0.0,
+        le=1e3,
         description="pre-entry phase: zero roll until the sensed drag reaches this [m/s^2] (0.05 g)",
     )
     max_crossrange: bool = Field(True, description="all bank reversals one side (true) or dead-band logic")
-    target_crossrange_m: float = Field(0.0, description="crossrange target of the dead-band logic [m]")
-    deadband_m: float = Field(50e3, gt=0.0, description="crossrange dead-band half-width at entry [m]")
+    target_crossrange_m: float = Field(
+        0.0, ge=-2.1e7, le=2.1e7, description="crossrange target of the dead-band logic [m]"
+    )
+    deadband_m: float = Field(
+        50e3, gt=0.0, le=2.1e7, description="crossrange dead-band half-width at entry [m]"
+    )
 
     @model_validator(mode="after")
     def _check(self) -> GuidanceSpec:
@@ -168,29 +191,31 @@ class GuidanceSpec(_Model):
 class StopSpec(_Model):
     """``[mission.stop]``: when the simulation ends."""
 
-    altitude_min_m: float = Field(0.0, ge=-5000.0, description="altitude floor [m]")
-    mach_min: float | None = Field(None, gt=0.0, description="stop below this Mach number")
-    speed_min_m_s: float | None = Field(None, gt=0.0, description="stop below this speed [m/s]")
+    altitude_min_m: float = Field(0.0, ge=-5000.0, le=1e6, description="altitude floor [m]")
+    mach_min: float | None = Field(None, gt=0.0, le=100.0, description="stop below this Mach number")
+    speed_min_m_s: float | None = Field(None, gt=0.0, le=2e4, description="stop below this speed [m/s]")
     time_max_s: float = Field(10_000.0, gt=0.0, le=1e6, description="time limit [s]")
-    skip_out_altitude_m: float | None = Field(None, gt=0.0, description="skip-out altitude (default: entry)")
+    skip_out_altitude_m: float | None = Field(
+        None, gt=0.0, le=1e7, description="skip-out altitude (default: entry)"
+    )
 
 
 class IntegrationSpec(_Model):
     """``[mission.integration]``: integrator and formulation."""
 
     method: Literal["DOP853", "RK4"] = Field("DOP853", description="DOP853 (adaptive) or RK4 (fixed step)")
-    step_s: float = Field(0.5, gt=0.0, le=100.0, description="RK4 step [s]")
-    output_step_s: float = Field(1.0, gt=0.0, le=1000.0, description="recorded time spacing [s]")
+    step_s: float = Field(0.5, ge=1e-3, le=100.0, description="RK4 step [s], 1e-3..100")
+    output_step_s: float = Field(1.0, ge=1e-3, le=1000.0, description="recorded time spacing [s], 1e-3..1000")
     planar: bool = Field(False, description="002's vertical-plane equations (true/false)")
 
 
 class DispersionSpec(_Model):
     """``[mission.dispersions]``: 1-σ Monte Carlo dispersions."""
 
-    speed_m_s: float = Field(0.0, ge=0.0, description="entry speed σ [m/s]")
-    flight_path_angle_deg: float = Field(0.0, ge=0.0, description="entry flight-path angle σ [deg]")
-    heading_deg: float = Field(0.0, ge=0.0, description="entry heading σ [deg]")
-    altitude_m: float = Field(0.0, ge=0.0, description="entry altitude σ [m]")
+    speed_m_s: float = Field(0.0, ge=0.0, le=1e3, description="entry speed σ [m/s], 0..1000")
+    flight_path_angle_deg: float = Field(0.0, ge=0.0, le=10.0, description="entry flight-path angle σ [deg]")
+    heading_deg: float = Field(0.0, ge=0.0, le=90.0, description="entry heading σ [deg], 0..90")
+    altitude_m: float = Field(0.0, ge=0.0, le=1e5, description="entry altitude σ [m], 0..1e5")
     mass_frac: float = Field(0.0, ge=0.0, lt=0.5, description="mass σ (fraction)")
     lift_frac: float = Field(0.0, ge=0.0, lt=0.5, description="C_L multiplier σ (fraction)")
     drag_frac: float = Field(0.0, ge=0.0, lt=0.5, description="C_D multiplier σ (fraction)")
@@ -230,8 +255,8 @@ class TagMethodsSpec(_Model):
 class RegimeBandSpec(_Model):
     """``[[vehicle.aero.regime_bands]]``: force one method on a Mach band."""
 
-    mach_min: float = Field(ge=0.0, description="lowest Mach number of the band")
-    mach_max: float = Field(gt=0.0, description="highest Mach number of the band")
+    mach_min: float = Field(ge=0.0, le=100.0, description="lowest Mach number of the band")
+    mach_max: float = Field(gt=0.0, le=100.0, description="highest Mach number of the band")
     regime: Literal[BAND_REGIMES] = Field(description="potential or inclination")
 
     @model_validator(mode="after")
@@ -264,7 +289,9 @@ class AeroSpec(_Model):
     wall_temperature_K: float = Field(
         300.0, gt=0.0, le=5000.0, description="wall temperature for friction [K]"
     )
-    transition_reynolds: float = Field(1.0e6, gt=0.0, description="transition Reynolds number (003: 1e6)")
+    transition_reynolds: float = Field(
+        1.0e6, ge=1e2, le=1e12, description="transition Reynolds number (003: 1e6)"
+    )
     regime: Literal[REGIMES] = Field(
         "auto", description="auto: panel method subsonic, inclination supersonic, blend between"
     )
@@ -310,15 +337,21 @@ class VehicleSpec(_Model):
     parameters: dict[str, bool | int | float] = Field(
         default_factory=dict, description="family parameters (SI, _deg)"
     )
-    mass_kg: Positive | None = Field(None, description="vehicle mass [kg], > 0")
-    reference_area_m2: Positive | None = Field(None, description="reference area [m^2], > 0")
-    nose_radius_m: Positive | None = Field(
+    mass_kg: float | None = Field(None, gt=0.0, le=1e7, description="vehicle mass [kg], 0..1e7")
+    reference_area_m2: float | None = Field(
+        None, ge=1e-6, le=1e5, description="reference area [m^2], 1e-6..1e5"
+    )
+    nose_radius_m: float | None = Field(
         None,
+        ge=1e-5,
+        le=100.0,
         description="nose radius [m] of a vehicle whose geometry reports none (aerodynamic table, a family "
         "without a nose_radius_m parameter); a family's own is set in [vehicle.parameters]",
     )
-    reference_length_m: Positive | None = Field(None, description="reference length [m], > 0")
-    moment_reference_m: tuple[float, float, float] | None = Field(
+    reference_length_m: float | None = Field(
+        None, ge=1e-3, le=1e4, description="reference length [m], 1e-3..1e4"
+    )
+    moment_reference_m: tuple[Length, Length, Length] | None = Field(
         None, description="moment reference point [x, y, z] [m]"
     )
     aero: AeroSpec = AeroSpec()
@@ -332,7 +365,7 @@ class VehicleSpec(_Model):
     mesh_units: Literal[tuple(MESH_UNITS)] = Field(
         "m", description="length unit of the mesh file: m, cm, mm, ft, in"
     )
-    mesh_rotation_deg: tuple[float, float, float] = Field(
+    mesh_rotation_deg: tuple[Angle, Angle, Angle] = Field(
         (0.0, 0.0, 0.0),
         description="rotation about x, y, z [deg] (in that order) from the file's axes to the body axes "
         "(x aft from the nose, y right, z up)",
@@ -362,18 +395,25 @@ class VehicleSpec(_Model):
 class RangeSpec(_Model):
     """An inclusive range ``{start = , stop = , step = }``."""
 
-    start: float
-    stop: float
+    start: Bounded
+    stop: Bounded
     step: float = Field(gt=0.0)
 
     def values(self) -> list[float]:
         if self.stop < self.start:
             raise ValueError("stop must not be below start")
-        n = math.floor((self.stop - self.start) / self.step + 1e-9) + 1
+        span = (self.stop - self.start) / self.step  # inf for step = 5e-324: refused before floor()
+        if not span < MAX_AXIS_VALUES:
+            n = span + 1
+            raise ValueError(
+                f"{{start = {self.start:g}, stop = {self.stop:g}, step = {self.step:g}}} holds {n:.3g} "
+                f"values, more than the {MAX_AXIS_VALUES:,} an axis may hold"
+            )
+        n = math.floor(span + 1e-9) + 1
         return [self.start + i * self.step for i in range(n)]
 
 
-Axis = list[float] | RangeSpec
+Axis = list[Bounded] | RangeSpec
 
 
 class GridSpec(_Model):
@@ -401,8 +441,14 @@ class GridSpec(_Model):
     def _check(self) -> GridSpec:
         for name in ("mach", "alpha_deg", "beta_deg", "altitude_m"):
             vals = self.axis(getattr(self, name))
-            if name == "mach" and vals and min(vals) <= 0.0:
-                raise ValueError("Mach numbers must be positive")
+            if name == "mach" and vals and not 0.0 < min(vals) <= max(vals) <= 100.0:
+                raise ValueError("Mach numbers must be within (0, 100]")
+            if name.endswith("_deg") and vals and max(abs(v) for v in vals) > 360.0:
+                raise ValueError(f"{name}: angles must be within -360..360 deg")
+            if name == "altitude_m" and vals and not -1e4 <= min(vals) <= max(vals) <= 1e7:
+                raise ValueError("altitude_m: altitudes must be within -1e4..1e7 m")
+            if isinstance(getattr(self, name), list) and len(vals) > MAX_AXIS_VALUES:
+                raise ValueError(f"{name}: more than the {MAX_AXIS_VALUES:,} values an axis may hold")
         for vals in self.controls.values():
             self.axis(vals)
         return self
@@ -423,7 +469,9 @@ class MassSpec(_Model):
     most ``passes`` flights."""
 
     model: str = Field("family", min_length=1, description="mass model name, or 'family' (the vehicle's)")
-    inputs: dict[str, float] = Field(default_factory=dict, description="model inputs (see its documentation)")
+    inputs: dict[str, Bounded] = Field(
+        default_factory=dict, description="model inputs (see its documentation)"
+    )
     passes: int = Field(2, ge=1, le=10, description="flights the mass closure may take, 1..10")
     tolerance: float = Field(
         0.01, gt=0.0, lt=1.0, description="closure tolerance on the gross mass (fraction)"
@@ -455,16 +503,22 @@ class TrajoptSpec(_Model):
 
     objective: Literal["max_crossrange", "min_time", "min_heat_load"] = Field("max_crossrange")
     transcription: Literal["hs", "trapezoid"] = Field("hs", description="Hermite–Simpson or trapezoidal")
-    intervals: int = Field(60, ge=2, description="mesh intervals")
-    final_speed_m_s: Positive = Field(1500.0, description="terminal speed [m/s]")
-    final_altitude_min_m: float = Field(15_000.0, description="terminal altitude, lower bound [m]")
-    final_altitude_max_m: float = Field(45_000.0, description="terminal altitude, upper bound [m]")
-    alpha_min_deg: float = Field(10.0)
-    alpha_max_deg: float = Field(45.0)
-    bank_max_deg: Positive = Field(90.0, description="|σ| bound [deg]")
-    alpha_rate_max_deg_s: Positive | None = Field(2.0)
-    bank_rate_max_deg_s: Positive | None = Field(10.0)
-    stagnation_temperature_limit_K: Positive | None = Field(None, description="default: [thermal]'s")
-    max_load_factor_g: Positive | None = Field(None, description="default: [thermal]'s")
-    max_dynamic_pressure_Pa: Positive | None = Field(None)
-    max_iterations: int = Field(3000, ge=1)
+    intervals: int = Field(60, ge=2, le=10_000, description="mesh intervals, 2..10000")
+    final_speed_m_s: float = Field(1500.0, gt=0.0, le=2e4, description="terminal speed [m/s]")
+    final_altitude_min_m: float = Field(
+        15_000.0, ge=-5e3, le=1e6, description="terminal altitude, lower bound [m]"
+    )
+    final_altitude_max_m: float = Field(
+        45_000.0, ge=-5e3, le=1e6, description="terminal altitude, upper bound [m]"
+    )
+    alpha_min_deg: float = Field(10.0, ge=-90.0, le=180.0)
+    alpha_max_deg: float = Field(45.0, ge=-90.0, le=180.0)
+    bank_max_deg: float = Field(90.0, gt=0.0, le=180.0, description="|σ| bound [deg]")
+    alpha_rate_max_deg_s: float | None = Field(2.0, gt=0.0, le=1e3)
+    bank_rate_max_deg_s: float | None = Field(10.0, gt=0.0, le=1e3)
+    stagnation_temperature_limit_K: float | None = Field(
+        None, gt=0.0, le=1e4, description="default: [thermal]'s"
+    )
+    max_load_factor_g: float | None = Field(None, gt=0.0, le=1e3, description="default: [thermal]'s")
+    max_dynamic_pressure_Pa: float | None = Field(None, gt=0.0, le=1e8)
+    max_iterations: int = Field(3000, ge=1, le=1_000_000)

@@ -6,7 +6,7 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
-from reentry.config.base import _Model
+from reentry.config.base import Bounded, _Model
 
 
 class DesignVariableSpec(_Model):
@@ -15,9 +15,9 @@ class DesignVariableSpec(_Model):
     name: str = Field(
         min_length=1, description="parameter name, e.g. vehicle.nose_radius_m or mission.bank_deg"
     )
-    lower: float = Field(description="lower bound (units of the parameter)")
-    upper: float = Field(description="upper bound (units of the parameter)")
-    initial: float | None = Field(None, description="initial value, within the bounds")
+    lower: Bounded = Field(description="lower bound (units of the parameter)")
+    upper: Bounded = Field(description="upper bound (units of the parameter)")
+    initial: Bounded | None = Field(None, description="initial value, within the bounds")
 
     @model_validator(mode="after")
     def _bounds(self) -> DesignVariableSpec:
@@ -39,8 +39,8 @@ class ConstraintSpec(_Model):
     """One constraint of a study: lower <= quantity <= upper (at least one bound)."""
 
     name: str = Field(min_length=1, description="constrained quantity, e.g. touchdown_speed_m_s")
-    lower: float | None = Field(None, description="lower limit (units of the quantity)")
-    upper: float | None = Field(None, description="upper limit (units of the quantity)")
+    lower: Bounded | None = Field(None, description="lower limit (units of the quantity)")
+    upper: Bounded | None = Field(None, description="upper limit (units of the quantity)")
 
     @model_validator(mode="after")
     def _one_bound(self) -> ConstraintSpec:
@@ -57,7 +57,7 @@ class OptimizerSpec(_Model):
     algorithm: Literal["nsga2", "ga", "collocation"] = Field("nsga2", description="nsga2, ga or collocation")
     population: int = Field(40, ge=2, le=100_000, description="population size, 2..100000")
     generations: int = Field(50, ge=1, le=100_000, description="number of generations, 1..100000")
-    seed: int = Field(0, ge=0, description="random seed, >= 0")
+    seed: int = Field(0, ge=0, le=2**32 - 1, description="random seed, 0..2^32-1")
 
 
 class StudySpec(_Model):

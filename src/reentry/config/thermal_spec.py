@@ -18,14 +18,18 @@ from reentry.thermal.names import (
 class CabinSpec(_Model):
     """``[thermal.cabin]``: 003 §4(c) cabin model (defaults are this project's, see the materials file)."""
 
-    contents_mass_kg: float = Field(400.0, gt=0.0, description="cabin contents mass [kg]")
+    contents_mass_kg: float = Field(400.0, gt=0.0, le=1e6, description="cabin contents mass [kg]")
     contents_specific_heat_J_kgK: float = Field(
-        3000.0, gt=0.0, description="contents specific heat [J/(kg K)]"
+        3000.0, gt=0.0, le=1e5, description="contents specific heat [J/(kg K)]"
     )
-    radius_m: float = Field(0.9, gt=0.0, description="pressure-vessel radius [m]")
-    length_m: float = Field(3.0, gt=0.0, description="pressure-vessel length [m]")
-    insulation_thickness_m: float = Field(0.05, gt=0.0, description="annular insulation thickness [m]")
-    insulation_conductivity_W_mK: float = Field(0.04, gt=0.0, description="insulation conductivity [W/(m K)]")
+    radius_m: float = Field(0.9, gt=0.0, le=100.0, description="pressure-vessel radius [m]")
+    length_m: float = Field(3.0, gt=0.0, le=1e3, description="pressure-vessel length [m]")
+    insulation_thickness_m: float = Field(
+        0.05, gt=0.0, le=10.0, description="annular insulation thickness [m]"
+    )
+    insulation_conductivity_W_mK: float = Field(
+        0.04, gt=0.0, le=1e3, description="insulation conductivity [W/(m K)]"
+    )
 
 
 class ThermalSpec(_Model):
@@ -38,13 +42,17 @@ class ThermalSpec(_Model):
     body_thickness_m: float = Field(0.045, gt=0.0, le=1.0, description="body TPS thickness [m]")
     structure_material: str = Field("aluminium_2024", description="structure material (library name)")
     structure_thickness_m: float = Field(0.004, gt=0.0, le=0.1, description="structure skin thickness [m]")
-    structure_limit_K: float = Field(450.0, gt=0.0, description="structure (bondline) temperature limit [K]")
-    initial_temperature_K: float = Field(300.0, gt=0.0, description="initial temperature [K]")
+    structure_limit_K: float = Field(
+        450.0, gt=0.0, le=1e4, description="structure (bondline) temperature limit [K]"
+    )
+    initial_temperature_K: float = Field(300.0, gt=0.0, le=1e4, description="initial temperature [K]")
     leeward_fraction: float = Field(0.02, ge=0.0, le=1.0, description="leeward flux / stagnation flux")
     leeward_temperature_K: float | None = Field(
-        None, gt=0.0, description="hold always-leeward panels at this wall temperature [K] (000 §3.5)"
+        None, gt=0.0, le=1e4, description="hold always-leeward panels at this wall temperature [K] (000 §3.5)"
     )
-    transition_reynolds: float = Field(1.0e6, gt=0.0, description="transition Reynolds number (003: 1e6)")
+    transition_reynolds: float = Field(
+        1.0e6, ge=1e2, le=1e12, description="transition Reynolds number (003: 1e6)"
+    )
     cells_per_layer: int = Field(12, ge=2, le=200, description="conduction cells per TPS layer")
     governing_panels: int | None = Field(
         None,
@@ -55,17 +63,23 @@ class ThermalSpec(_Model):
     )
     size: bool = Field(False, description="size the body TPS thickness per heat-load zone (true/false)")
     zones: int = Field(8, ge=1, le=200, description="heat-load zones for sizing")
-    time_step_s: float = Field(2.0, gt=0.0, le=60.0, description="conduction time step [s]")
+    time_step_s: float = Field(2.0, ge=1e-3, le=60.0, description="conduction time step [s], 1e-3..60")
     cabin: CabinSpec | None = None
-    max_load_factor_g: float | None = Field(None, gt=0.0, description="corridor load-factor limit [g]")
+    max_load_factor_g: float | None = Field(
+        None, gt=0.0, le=1e3, description="corridor load-factor limit [g]"
+    )
     max_dynamic_pressure_Pa: float | None = Field(
-        None, gt=0.0, description="corridor dynamic-pressure limit [Pa]"
+        None, gt=0.0, le=1e8, description="corridor dynamic-pressure limit [Pa]"
     )
-    stagnation_temperature_limit_K: float | None = Field(None, gt=0.0, description="corridor nose limit [K]")
+    stagnation_temperature_limit_K: float | None = Field(
+        None, gt=0.0, le=1e4, description="corridor nose limit [K]"
+    )
     lower_surface_temperature_limit_K: float | None = Field(
-        None, gt=0.0, description="corridor lower-surface limit [K]"
+        None, gt=0.0, le=1e4, description="corridor lower-surface limit [K]"
     )
-    lower_surface_x_m: float = Field(4.5, gt=0.0, description="lower-surface reference point (003: 4.5 m)")
+    lower_surface_x_m: float = Field(
+        4.5, gt=0.0, le=1e3, description="lower-surface reference point (003: 4.5 m)"
+    )
     wall_model: Literal[WALL_MODELS] = Field(
         "energy_balance",
         description="outer wall: energy balance coupled to conduction (003 eq. 4.1) or radiative-equilibrium "
@@ -115,7 +129,10 @@ class ThermalSpec(_Model):
         0.5, gt=0.0, le=1.0, description="bi-linear law: leeward / windward thickness around a section"
     )
     inner_wall_limit_K: float | None = Field(
-        None, gt=0.0, description="limit of the TPS inner-wall temperature T_w1 [K] (000: LI-900, 1644 K)"
+        None,
+        gt=0.0,
+        le=1e4,
+        description="limit of the TPS inner-wall temperature T_w1 [K] (000: LI-900, 1644 K)",
     )
 
     @model_validator(mode="after")

@@ -51,8 +51,21 @@ def _arc(xc: float, rc: float, radius: float, a0: float, a1: float, n: int, tag:
     return ProfileSegment(xc - radius * np.cos(a), rc + radius * np.sin(a), tag)
 
 
+#: divisions of one profile segment beyond which a mesh cannot be held (panels grow as its square)
+MAX_DIVISIONS = 1_000_000
+
+
 def _divisions(length: float, panel_size: float) -> int:
-    return max(1, math.ceil(length / panel_size - 1e-9))
+    """Panels along a segment of ``length`` at ``panel_size``; a panel size that underflows against the
+    length (a radius of 5e-324 makes the circumferential step 0) is a :class:`MeshError`, not a
+    ZeroDivisionError or a mesh of 1e300 panels."""
+    ratio = length / panel_size if panel_size > 0.0 else math.inf
+    if not ratio < MAX_DIVISIONS:
+        raise MeshError(
+            f"a segment of {length:.3g} m at panel size {panel_size:.3g} m needs {ratio:.3g} divisions, "
+            f"more than {MAX_DIVISIONS:,}: the proportions are too extreme to mesh"
+        )
+    return max(1, math.ceil(ratio - 1e-9))
 
 
 def _turns(angle: float, n_theta: int) -> int:

@@ -1,0 +1,188 @@
+"""Work and memory estimates of a command from its inputs, checked before the work starts.
+
+A case file that passes the schema can still ask for more than one machine holds: a wedge with
+``length_m × 1000`` (36 M panels), ``thermal.time_step_s = 1e-3`` over a long flight, ``montecarlo -n
+100000000``, ``aero --alpha 0:1e7:1e-2``. Each command estimates its size from the inputs alone (no mesh
+is built, no step taken) and refuses, in one line giving the estimate and the limit, what exceeds a
+limit; ``--force`` runs it anyway for the rare real case. The estimates are upper bounds of the right
+order, not predictions: a flight's length is bounded by ``mission.stop.time_max_s``.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Mapping
+
+from reentry.cli.common import UserError
+
+#: panels of one vehicle mesh (a 2 M-panel mesh already takes minutes per flight condition)
+MAX_PANELS = 2_000_000
+#: fixed integration steps (RK4) or recorded points of one flight
+MAX_FLIGHT_STEPS = 10_000_000
+#: Monte Carlo runs of one command
+MAX_RUNS = 1_000_000
+#: panel evaluations (panels × flight conditions × control combinations) of one aero command
+MAX_PANEL_EVALUATIONS = 2.0e10
+#: conduction cell updates (panels × time steps × cells) of one heating command
+MAX_CELL_UPDATES = 1.0e11
+#: float64 arrays held per panel and flight condition by the pressure methods (an upper bound)
+ARRAYS_PER_PANEL_CONDITION = 8
+#: float64 arrays held per panel and conduction time step (flux, its slope, the wall temperature)
+ARRAYS_PER_PANEL_STEP = 3
+#: float64 values recorded per Monte Carlo run and output point (states, controls, derived quantities)
+VALUES_PER_RECORD = 16
+
+
+def memory_limit_bytes() -> float:
+    """Half the machine's physical memory (the rest is the system's and the other users')."""
+    try:
+        return 0.5 * os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return 8.0 * 2**30
+
+
+def add_force(parser) -> None:
+    """The ``--force`` flag of a command whose size is estimated before it runs."""
+    parser.add_argument(
+        "--force",
+        action="store_true",
+        help="run even when the work or memory estimate exceeds the machine's limit",
+    )
+
+
+def refuse(what: str, estimate: float, limit: float, unit: str, force: bool) -> None:
+    """A one-line :class:`UserError` when ``estimate`` exceeds ``limit`` (unless ``force``)."""
+    if force or estimate <= limit:
+        return
+    raise UserError(
+        f"{what}: estimated {estimate:.3g} {unit}, above the limit of {limit:.3g} {unit} "
+        "(--force runs it anyway)"
+    )
+
+
+def refuse_memory(what: str, n_bytes: float, force: bool) -> None:
+    """:func:`refuse` for a memory estimate, in GiB."""
+    refuse(what, n_bytes / 2**30, memory_limit_bytes() / 2**30, "GiB of memory", force)
+
+
+def _positive(x) -> float | None:
+    if isinstance(x, bool) or not isinstance(x, int | float):
+        return None
+    return float(x) if math.isfinite(x) and x > 0 else None
+
+
+def estimate_panels(case, overrides: Mapping[str, float] | None = None) -> float | None:
+    """Panels of the case's vehicle mesh from its family's resolution parameters, without building it:
+    ``2 (a/h + 1)(b/h + 1)`` for a family meshed at a panel size ``h`` (``a``, ``b`` its two largest
+    lengths), ``n_θ² max(1, a / 2π r)`` for one meshed by ``n_θ`` panels around the circumference (``a``
+    its largest length, ``r`` its smallest); ``None`` when the family has neither (its bounds keep it
+    small) or the case has no family vehicle."""
+    v = case.vehicle
+    if v is None or v.aero_table_file or v.mesh_file:
+        return None
+    from reentry.errors import ReentryError
+    from reentry.geometry import get_family
+
+    try:
+        fam = get_family(v.family)
+    except ReentryError:
+        return None
+    import dataclasses
+
+    params = {f.name: f.default for f in dataclasses.fields(fam.parameters)}
+    params |= {**v.parameters, **(overrides or {})}
+    size = _positive(params.get("panel_size_m"))
+    if size is not None:
+        lengths = sorted(
+            (x for k, x in params.items() if k.endswith("_m") and k != "panel_size_m" and _positive(x)),
+            reverse=True,
+        )
+        a, b = ([*lengths, size, size])[:2]
+        return 2.0 * (a / size + 1.0) * (b / size + 1.0)
+    n_theta = _positive(params.get("n_theta"))
+    if n_theta is None:
+        return None
+    # axial divisions follow the circumferential step 2 pi r / n_theta of the smallest radius along the
+    # longest length: a long thin body has many more rings than panels around it
+    lengths = [x for k, x in params.items() if k.endswith("_m") and _positive(x)]
+    aspect = max(lengths) / min(lengths) if lengths else 1.0
+    return n_theta**2 * max(1.0, aspect / (2.0 * math.pi))
+
+
+def check_mesh(case, overrides: Mapping[str, float] | None, force: bool) -> float | None:
+    """Refuse a vehicle mesh above :data:`MAX_PANELS`; the estimate (or ``None``)."""
+    panels = estimate_panels(case, overrides)
+    if panels is not None:
+        refuse(f"vehicle mesh of family {case.vehicle.family}", panels, MAX_PANELS, "panels", force)
+    return panels
+
+
+def flight_points(case) -> float:
+    """Integration steps (RK4) or recorded points of the case's flight, whichever is more, over
+    ``mission.stop.time_max_s``."""
+    m = case.mission
+    if m is None:
+        return 0.0
+    t = m.stop.time_max_s
+    steps = t / m.integration.step_s if m.integration.method == "RK4" else 0.0
+    return max(steps, t / m.integration.output_step_s)
+
+
+def check_flight(case, source: str, force: bool, runs: int = 1) -> None:
+    """Refuse a case that cannot fly (no ``[vehicle]``, ``[mission]`` or mass), and a flight (or ``runs``
+    dispersed flights) too long or too large to hold."""
+    from reentry.cases.flight import need_flight
+
+    need_flight(case, source)
+    points = flight_points(case)
+    refuse("flight (mission.stop.time_max_s / integration step)", points, MAX_FLIGHT_STEPS, "steps", force)
+    if runs > 1:
+        refuse("Monte Carlo (-n)", runs, MAX_RUNS, "runs", force)
+        refuse_memory(f"Monte Carlo of {runs} runs", runs * points * VALUES_PER_RECORD * 8.0, force)
+
+
+def check_heating(case, source: str, overrides: Mapping[str, float] | None, force: bool) -> None:
+    """Refuse a conduction grid (panels × time steps × cells) beyond the work or memory limits."""
+    check_flight(case, source, force)
+    panels = check_mesh(case, overrides, force)
+    if panels is None or case.mission is None:
+        return
+    from reentry.config.thermal_spec import ThermalSpec
+
+    th = case.thermal or ThermalSpec()
+    steps = case.mission.stop.time_max_s / th.time_step_s
+    cells = th.cells_per_layer * (2 if th.structure else 1)
+    what = f"conduction grid ({panels:.3g} panels × {steps:.3g} steps of thermal.time_step_s × {cells} cells)"
+    refuse(what, panels * steps * cells, MAX_CELL_UPDATES, "cell updates", force)
+    refuse_memory(what, panels * steps * ARRAYS_PER_PANEL_STEP * 8.0, force)
+
+
+def check_aero(panels: float, conditions: float, force: bool, combinations: float = 1.0) -> None:
+    """Refuse an aerodynamic sweep of ``panels`` × ``conditions`` × ``combinations`` beyond the work
+    limit, or one whose arrays for one combination exceed the memory limit."""
+    what = f"aerodynamics ({panels:.3g} panels × {conditions:.3g} flight conditions"
+    what += f" × {combinations:.3g} control combinations)" if combinations > 1 else ")"
+    refuse(what, panels * conditions * combinations, MAX_PANEL_EVALUATIONS, "panel evaluations", force)
+    refuse_memory(what, panels * conditions * ARRAYS_PER_PANEL_CONDITION * 8.0, force)
+
+
+def grid_conditions(grid) -> float:
+    """Flight conditions of one control combination of a database grid (Mach × α × β × altitude)."""
+    n_alt = len(grid.altitude) if grid.altitude else 1
+    return float(len(grid.mach) * len(grid.alpha) * len(grid.beta) * n_alt)
+
+
+def grid_combinations(grid) -> float:
+    """Control combinations of a database grid (the product of its control axes' lengths)."""
+    return float(math.prod(len(v) for v in grid.controls.values()))
+
+
+def check_outputs(*outputs) -> None:
+    """Each ``(flag, path)`` whose path is given checked writable before any work
+    (:func:`reentry.files.check_writable`: a missing or read-only folder is one line, exit 2)."""
+    from reentry.files import check_writable
+
+    for flag, path in outputs:
+        if path is not None:
+            check_writable(path, flag)
