@@ -95,16 +95,13 @@ def main_(argv: list[str] | None = None) -> None:
         examples = Path(tmp) / "examples"
         shutil.copytree(ROOT / "examples", examples)
         plan = [("check", args.check)] + [(c, args.commands) for c in sorted(COMMANDS)]
-        rows = []
-        for command, count in plan:
+        print("| run | inputs | " + " | ".join(COLUMNS) + " | time [s] |")
+        print("|---" * (len(COLUMNS) + 3) + "|", flush=True)
+        for command, count in plan:  # each row as soon as its command is done
             start = time.perf_counter()
             counts = run(command, count, args.seed, examples, args.timeout)
-            rows.append((command, count, counts, time.perf_counter() - start))
-    print("| run | inputs | " + " | ".join(COLUMNS) + " | time [s] |")
-    print("|---" * (len(COLUMNS) + 3) + "|")
-    for command, count, counts, seconds in rows:
-        cells = " | ".join(f"{counts[c]:,}" for c in COLUMNS)
-        print(f"| `{command}` | {count:,} | {cells} | {seconds:.0f} |")
+            cells = " | ".join(f"{counts[c]:,}" for c in COLUMNS)
+            print(f"| `{command}` | {count:,} | {cells} | {time.perf_counter() - start:.0f} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -49,6 +49,7 @@ def _one_error(capsys) -> str:
     ("edit", "key"),
     [
         ("mass_kg = 1e300", "vehicle.mass_kg"),
+        ("mass_kg = 5e-324", "vehicle.mass_kg"),  # the fuzz campaign's hang: a stiff flight
         ("reference_area_m2 = 5e-324", "vehicle.reference_area_m2"),
         ("nose_radius_m = 9.2e18", "vehicle.nose_radius_m"),
     ],

@@ -337,7 +337,12 @@ class VehicleSpec(_Model):
     parameters: dict[str, bool | int | float] = Field(
         default_factory=dict, description="family parameters (SI, _deg)"
     )
-    mass_kg: float | None = Field(None, gt=0.0, le=1e7, description="vehicle mass [kg], 0..1e7")
+    mass_kg: float | None = Field(
+        None,
+        ge=1.0,
+        le=1e7,
+        description="vehicle mass [kg], 1..1e7 (lighter: the flight is too stiff to integrate)",
+    )
     reference_area_m2: float | None = Field(
         None, ge=1e-6, le=1e5, description="reference area [m^2], 1e-6..1e5"
     )
