@@ -50,6 +50,7 @@ def _one_error(capsys) -> str:
     [
         ("mass_kg = 1e300", "vehicle.mass_kg"),
         ("mass_kg = 5e-324", "vehicle.mass_kg"),  # the fuzz campaign's hang: a stiff flight
+        ('[thermal]\nnose_material = "' + "x" * 5000 + '"', "thermal.nose_material"),
         ("reference_area_m2 = 5e-324", "vehicle.reference_area_m2"),
         ("nose_radius_m = 9.2e18", "vehicle.nose_radius_m"),
     ],
@@ -65,6 +66,7 @@ def test_implausible_vehicle_values_are_refused_by_check(tmp_path, capsys, edit,
     ("table", "key"),
     [
         ("[thermal]\ntime_step_s = 5e-324", "thermal.time_step_s"),
+        ("[mission]\nname='m'\n[mission.entry]\naltitude_m=1e5\nspeed_m_s=5e-324", "mission.entry.speed_m_s"),
         ("[mission]\nname='m'\n[mission.entry]\naltitude_m=1e5\nspeed_m_s=7e3\n"
          "[mission.integration]\nstep_s = 5e-324", "mission.integration.step_s"),
         ("[grid]\nmach = [5.0]\nalpha_deg = {start = 0, stop = 1e300, step = 1}", "grid"),

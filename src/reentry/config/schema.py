@@ -97,7 +97,9 @@ class EntrySpec(_Model):
     """``[mission.entry]``: state at the entry interface (speed relative to the rotating planet)."""
 
     altitude_m: float = Field(ge=0.0, le=1.0e6, description="entry altitude [m], 0..1e6")
-    speed_m_s: float = Field(gt=0.0, le=2.0e4, description="planet-relative speed [m/s], 0..20000")
+    speed_m_s: float = Field(
+        ge=1.0, le=2.0e4, description="planet-relative speed [m/s], 1..20000 (5e-324 fails the integrator)"
+    )
     flight_path_angle_deg: float = Field(
         0.0, ge=-90.0, le=90.0, description="flight-path angle [deg], -90..90, negative descending"
     )

@@ -36,11 +36,13 @@ class ThermalSpec(_Model):
     """``[thermal]``: TPS stacks (nose and body), structure, limits, sizing, cabin and corridor limits."""
 
     nose_tags: list[str] = Field(["nose"], description="panel tags that get the nose stack")
-    nose_material: str = Field("RCC", description="nose TPS material (library name)")
+    nose_material: str = Field("RCC", max_length=64, description="nose TPS material (library name)")
     nose_thickness_m: float = Field(0.2, gt=0.0, le=1.0, description="nose TPS thickness [m]")
-    body_material: str = Field("HRSI", description="body TPS material (library name)")
+    body_material: str = Field("HRSI", max_length=64, description="body TPS material (library name)")
     body_thickness_m: float = Field(0.045, gt=0.0, le=1.0, description="body TPS thickness [m]")
-    structure_material: str = Field("aluminium_2024", description="structure material (library name)")
+    structure_material: str = Field(
+        "aluminium_2024", max_length=64, description="structure material (library name)"
+    )
     structure_thickness_m: float = Field(0.004, gt=0.0, le=0.1, description="structure skin thickness [m]")
     structure_limit_K: float = Field(
         450.0, gt=0.0, le=1e4, description="structure (bondline) temperature limit [K]"
