@@ -268,9 +268,11 @@ def capsule_shape(
         raise MeshError(
             f"shoulder_radius_m {shoulder_radius_m} must be smaller than max_radius_m {max_radius_m}"
         )
-    if max_radius_m > nose_radius_m:
+    if max_radius_m >= nose_radius_m:
+        # equal radii make the heat shield a full hemisphere meeting the shoulder edge-on (no surface)
         raise MeshError(
-            f"max_radius_m {max_radius_m} cannot exceed nose_radius_m {nose_radius_m} (heat-shield segment)"
+            f"max_radius_m {max_radius_m} cannot exceed nose_radius_m {nose_radius_m} nor equal it "
+            "(a heat-shield segment)"
         )
     phi = math.asin((max_radius_m - shoulder_radius_m) / (nose_radius_m - shoulder_radius_m))
     xc = nose_radius_m - (nose_radius_m - shoulder_radius_m) * math.cos(phi)
