@@ -227,6 +227,33 @@ def _boolean_union(m3, solids_in: Sequence[tuple[Mesh, NDArray[np.intp]]]):
     return m3.Manifold.batch_boolean(solids, m3.OpType.Add).to_mesh64()
 
 
+def _union_inputs(parts: Sequence[Mesh]):
+    """The parts triangulated, with each triangle's input panel (numbered across the parts) and tag
+    index into the union's tag names."""
+    if not parts:
+        raise MeshError("union: no parts")
+    names: list[str] = []
+    tris, panel_of, tag_of = [], [], []
+    n_faces = 0
+    for part in parts:
+        if not part.is_closed:
+            raise MeshError("union: every part must be a closed mesh")
+        ids = []
+        for t in part.tag_names:
+            if t not in names:
+                names.append(t)
+            ids.append(names.index(t))
+        tri = part.triangulated()
+        tris.append(tri)
+        # triangulated() keeps the panels' order and appends each quadrilateral's second triangle
+        panel_of.append(
+            np.concatenate([np.arange(part.n_panels), np.nonzero(~part.is_triangle)[0]]) + n_faces
+        )
+        tag_of.append(np.asarray(ids, dtype=np.intp)[tri.tag_ids])
+        n_faces += part.n_panels
+    return names, tris, panel_of, tag_of, n_faces
+
+
 def union(
     parts: Sequence[Mesh],
     reference: Reference | None = None,
@@ -252,27 +279,7 @@ def union(
     """
     import manifold3d as m3
 
-    if not parts:
-        raise MeshError("union: no parts")
-    names: list[str] = []
-    tris, panel_of, tag_of = [], [], []
-    n_faces = 0
-    for part in parts:
-        if not part.is_closed:
-            raise MeshError("union: every part must be a closed mesh")
-        ids = []
-        for t in part.tag_names:
-            if t not in names:
-                names.append(t)
-            ids.append(names.index(t))
-        tri = part.triangulated()
-        tris.append(tri)
-        # triangulated() keeps the panels' order and appends each quadrilateral's second triangle
-        panel_of.append(
-            np.concatenate([np.arange(part.n_panels), np.nonzero(~part.is_triangle)[0]]) + n_faces
-        )
-        tag_of.append(np.asarray(ids, dtype=np.intp)[tri.tag_ids])
-        n_faces += part.n_panels
+    names, tris, panel_of, tag_of, n_faces = _union_inputs(parts)
     panel = np.concatenate(panel_of)
     tag = np.concatenate(tag_of)
     tri_area = np.concatenate([t.areas for t in tris])
