@@ -8,38 +8,27 @@ import itertools
 
 import numpy as np
 import pytest
+from panel_reference import REF, random_mesh, reference_sums
 
 from reentry.aero import FlightConditions, PressureModel, SurfaceMethods, inclination_coefficients
 from reentry.aero.inclination import pressure_coefficients, pressure_sums
 from reentry.aero.model import FrictionModel
-from reentry.aero.pressure import COMPRESSION, EXPANSION, base_cp, panel_cp
+from reentry.aero.pressure import COMPRESSION, EXPANSION
 from reentry.cases.build import pressure_models
 from reentry.config.schema import AeroSpec
 from reentry.errors import InputError
-from reentry.geometry import Reference
 from reentry.geometry.mesh import Mesh
 
 PAIRS = list(itertools.product(COMPRESSION, EXPANSION))
-REF = Reference(2.0, 1.5, (0.3, 0.0, 0.1), 2.5)
 TAGS = ("nose", "body", "base", "inlet")
 
 
 def _mesh(seed: int) -> Mesh:
-    """A closed convex polyhedron through random points; its eight most forward-facing panels are the
-    inlet."""
-    from scipy.spatial import ConvexHull
-
-    rng = np.random.default_rng(seed)
-    pts = rng.normal(size=(120, 3)) * np.array([2.0, 1.0, 0.7])
-    tris = ConvexHull(pts).simplices.copy()
-    p = pts[tris]
-    n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
-    inward = np.einsum("ij,ij->i", n, p.mean(axis=1) - pts.mean(axis=0)) < 0.0
-    tris[inward] = tris[inward][:, ::-1]
-    tags = rng.integers(0, 3, tris.shape[0])
-    mesh = Mesh(pts, tris, tags, TAGS[:3], REF)
+    """A random closed convex polyhedron; its eight most forward-facing panels are the inlet."""
+    mesh = random_mesh(seed)
+    tags = mesh.tag_ids.copy()
     tags[np.argsort(mesh.normals[:, 0])[:8]] = 3
-    return Mesh(pts, tris, tags, TAGS, REF)
+    return Mesh(mesh.vertices, mesh.panels, tags, TAGS, REF)
 
 
 def _conditions(seed: int) -> FlightConditions:
@@ -50,22 +39,6 @@ def _conditions(seed: int) -> FlightConditions:
         rng.uniform(-0.3, 0.3, 33),
         np.nan,
     )
-
-
-def _reference(mesh: Mesh, cond: FlightConditions, model: PressureModel) -> np.ndarray:
-    delta = np.arcsin(np.clip(-(cond.flow_directions() @ mesh.normals.T), -1.0, 1.0))
-    cp = np.zeros_like(delta)
-    for k, tag in enumerate(mesh.tags):
-        if tag in model.flow_through_tags:
-            continue
-        if tag in model.base_tags:
-            cp[:, k] = base_cp(cond.mach)
-        else:
-            m = model.methods_for(str(tag))
-            cp[:, k] = panel_cp(m.compression, m.expansion, cond.mach, delta[:, k : k + 1])[:, 0]
-    na = mesh.area_vectors
-    basis = np.concatenate([na, np.cross(mesh.centroids - np.asarray(REF.moment_point), na)], axis=1)
-    return -(cp @ basis)
 
 
 @pytest.mark.parametrize(("compression", "expansion"), PAIRS)
@@ -79,7 +52,7 @@ def test_flow_through_faces_drop_out_of_every_method_pair(compression, expansion
         flow_through_tags=("inlet",),
     )
     got = pressure_sums(mesh, cond, model, REF)
-    np.testing.assert_allclose(got, _reference(mesh, cond, model), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(got, reference_sums(mesh, cond, model), rtol=0, atol=1e-12)
     solid = pressure_sums(mesh, cond, PressureModel(model.default, model.per_tag), REF)
     assert np.abs(got - solid).max() > 1e-3  # the inlet did carry a force
 

@@ -9,33 +9,14 @@ import itertools
 
 import numpy as np
 import pytest
+from panel_reference import REF, random_mesh, reference_sums
 
 from reentry.aero import FlightConditions, PressureModel, SurfaceMethods, inclination_coefficients
 from reentry.aero.coefficients import body_axes
 from reentry.aero.inclination import pressure_sums
-from reentry.aero.pressure import COMPRESSION, EXPANSION, base_cp, panel_cp
-from reentry.geometry import Reference
-from reentry.geometry.mesh import Mesh
+from reentry.aero.pressure import COMPRESSION, EXPANSION
 
 PAIRS = list(itertools.product(COMPRESSION, EXPANSION))
-REF = Reference(2.0, 1.5, (0.3, 0.0, 0.1), 2.5)
-
-
-def random_mesh(seed: int) -> Mesh:
-    """A closed convex polyhedron through random points, panels tagged at random (nose, body, base)."""
-    from scipy.spatial import ConvexHull
-
-    rng = np.random.default_rng(seed)
-    pts = rng.normal(size=(120, 3)) * np.array([2.0, 1.0, 0.7])
-    hull = ConvexHull(pts)
-    tris = hull.simplices.copy()
-    # outward orientation: the normal points away from the centroid
-    p = pts[tris]
-    n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
-    inward = np.einsum("ij,ij->i", n, p.mean(axis=1) - pts.mean(axis=0)) < 0.0
-    tris[inward] = tris[inward][:, ::-1]
-    tags = rng.integers(0, 3, tris.shape[0])
-    return Mesh(pts, tris, tags, ("nose", "body", "base"), REF)
 
 
 def random_conditions(seed: int) -> FlightConditions:
@@ -55,22 +36,6 @@ def random_conditions(seed: int) -> FlightConditions:
         np.concatenate([free.beta, grid.beta]),
         np.nan,
     )
-
-
-def reference_sums(mesh: Mesh, cond: FlightConditions, model: PressureModel) -> np.ndarray:
-    """Σ −C_p (n A, r × n A) the straightforward way, (n_cond, 6)."""
-    d = cond.flow_directions()
-    delta = np.arcsin(np.clip(-(d @ mesh.normals.T), -1.0, 1.0))
-    cp = np.empty_like(delta)
-    for k, tag in enumerate(mesh.tags):
-        if tag in model.base_tags:
-            cp[:, k] = base_cp(cond.mach)
-        else:
-            m = model.methods_for(str(tag))
-            cp[:, k] = panel_cp(m.compression, m.expansion, cond.mach, delta[:, k : k + 1])[:, 0]
-    na = mesh.area_vectors
-    basis = np.concatenate([na, np.cross(mesh.centroids - np.asarray(REF.moment_point), na)], axis=1)
-    return -(cp @ basis)
 
 
 @pytest.mark.parametrize(("compression", "expansion"), PAIRS)

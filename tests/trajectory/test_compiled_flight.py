@@ -33,14 +33,28 @@ def _final_rel(a, b) -> float:
     return max(abs(getattr(a, k)[-1] - getattr(b, k)[-1]) / max(abs(getattr(b, k)[-1]), 1.0) for k in STATE)
 
 
-@pytest.mark.parametrize("name", sorted(p.name for p in CASES.glob("*.toml")))
+def _flying_cases() -> list[str]:
+    """The example cases with a vehicle, its mass and a mission (demo.toml is the profile job's: none)."""
+    from reentry.config import load_case
+
+    out = []
+    for p in sorted(CASES.glob("*.toml")):
+        c = load_case(p)
+        if c.mission is not None and c.vehicle is not None and c.vehicle.mass_kg is not None:
+            out.append(p.name)
+    return out
+
+
+def test_the_flying_cases_are_the_flight_examples():
+    assert len(_flying_cases()) >= 7 and "entry_003_guided.toml" in _flying_cases()
+
+
+@pytest.mark.parametrize("name", _flying_cases())
 def test_every_example_case_flies_the_same_on_both_paths(name):
     from reentry.cases.flight import flight_setup
     from reentry.config import load_case
 
     case = load_case(CASES / name)
-    if case.mission is None or case.vehicle is None or case.vehicle.mass_kg is None:
-        pytest.skip(f"{name} does not fly")
     _, _, fi = flight_setup(case, CASES, name)
     stop = fi.stop
     if name in TIME_MAX:
