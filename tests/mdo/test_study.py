@@ -191,3 +191,13 @@ def test_results_command_summarizes_a_run(tmp_path):
     )
     again = json.loads(res.stdout)
     assert again["evaluations"] == 8 and again["front"] == summary["front"]
+
+
+def test_progress_reports_every_evaluation_and_the_front(tmp_path):
+    seen = []
+    res = optimize(
+        sphere_study(), OptimizerSettings("ga", 10, 3, 4), tmp_path / "p.sqlite", progress=seen.append
+    )
+    evals = [p.evaluations for p in seen]
+    assert evals == sorted(evals) and evals[-1] == len(res.records)
+    assert seen[-1].feasible == sum(r.feasible for r in res.records) and seen[-1].front == len(res.front)

@@ -169,7 +169,17 @@ def optimize(
     problem = _problem(study)
     alg = _algorithm(settings, len(study.objectives))
     alg.setup(problem, termination=("n_gen", settings.generations), seed=settings.seed, verbose=False)
-    t0, computed, done, gen = time.perf_counter(), 0, [], 0
+    t0, computed, gen = time.perf_counter(), 0, 0
+    # the display's counts: feasible records kept as they come, the front (quadratic in the records)
+    # recomputed once a generation, not after every evaluation
+    feasible = sum(r.feasible for r in rec.cached())
+    front = len(non_dominated(list(rec.cached()), senses))
+
+    def show() -> None:
+        if progress:
+            elapsed = time.perf_counter() - t0
+            progress(Progress(gen, settings.generations, len(rec), computed, feasible, front, elapsed))
+
     try:
         while alg.has_next():
             gen += 1
@@ -179,33 +189,26 @@ def optimize(
             todo = [i for i, r in enumerate(recs) if r is None]
 
             def finished(j, r, todo=todo, recs=recs, gen=gen):
-                nonlocal computed
+                nonlocal computed, feasible
                 rec.add(r, gen)
                 recs[todo[j]] = r
                 computed += 1
-                done.append(r)
-                if progress:
-                    progress(_progress(gen, settings, len(rec), computed, rec, senses, t0))
+                feasible += r.feasible
+                show()
 
             evaluate_batch(study, xs[todo], client, finished)
             f = np.array([r.pymoo_f(senses) for r in recs])
             g = np.array([r.pymoo_g() if study.constraints else [0.0 if r.feasible else 1e6] for r in recs])
             Evaluator().eval(StaticProblem(problem, F=f, G=g), pop)
             alg.tell(infills=pop)
-            if progress:
-                progress(_progress(gen, settings, len(rec), computed, rec, senses, t0))
+            front = len(non_dominated(list(rec.cached()), senses))
+            show()
             if settings.budget is not None and len(rec) >= settings.budget:
                 break
         records = tuple(rec.records())
     finally:
         rec.close()
     return RunResult(records, non_dominated(records, senses), gen, computed)
-
-
-def _progress(gen, settings, n, computed, rec: Recorder, senses, t0) -> Progress:
-    recs = list(rec.cached())
-    feasible, front = sum(r.feasible for r in recs), len(non_dominated(recs, senses))
-    return Progress(gen, settings.generations, n, computed, feasible, front, time.perf_counter() - t0)
 
 
 def refine(
