@@ -61,3 +61,16 @@ def test_cli_prints_each_warning_on_one_stderr_line(tmp_path, capsys):
     lines = captured.err.splitlines()
     assert len(lines) == 2 and all(line.startswith("reentry: warning: ") for line in lines)
     assert "valid case file" in captured.out
+
+
+def test_warnings_come_after_the_error_line(tmp_path, capsys):
+    """A case that warns (radians in a _deg key) and then fails (a flight without [mission.dispersions]
+    asked for a Monte Carlo): the error line is the first line on stderr, the warning after it."""
+    text = (ROOT / "examples/cases/entry_003_guided.toml").read_text()
+    case = tmp_path / "bad.toml"
+    case.write_text(text.replace("flight_path_angle_deg = -1.5", "flight_path_angle_deg = -0.0262", 1))
+    assert main(["montecarlo", str(case), "-n", "2"]) == 2
+    lines = capsys.readouterr().err.splitlines()
+    assert lines[0].startswith("reentry: error:") and any(
+        line.startswith("reentry: warning:") for line in lines[1:]
+    )

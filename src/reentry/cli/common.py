@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import argparse
 import math
-import sys
+import warnings
 from pathlib import Path
 
 from reentry.aero.names import COMPRESSION_METHODS, EXPANSION_METHODS, REGIMES
@@ -51,8 +51,9 @@ def load(path: Path):
 
 
 def warn(message: str) -> None:
-    """One line ``reentry: warning: ...`` on stderr (stdout stays clean for --json)."""
-    print(f"reentry: warning: {message}", file=sys.stderr)
+    """A warning for the user: ``main`` prints it as one line ``reentry: warning: ...`` on stderr after
+    the result or the error line (stdout stays clean for --json)."""
+    warnings.warn(message, UserWarning, stacklevel=2)
 
 
 def load_vehicle(path: Path):
