@@ -13,8 +13,9 @@ import pytest
 
 DOCS = Path(__file__).resolve().parents[1] / "docs"
 
-pytest.importorskip("mkdocs", reason="the docs extra (mkdocs, mkdocs-material) is not installed")
-pytest.importorskip("material", reason="the docs extra (mkdocs-material) is not installed")
+# mkdocs and mkdocs-material are in the test extra: a missing one fails here, it is not skipped
+import material  # noqa: E402, F401
+import mkdocs  # noqa: E402, F401
 
 
 def _generator():

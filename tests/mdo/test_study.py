@@ -149,7 +149,8 @@ def test_existing_run_is_not_overwritten_without_resume(tmp_path):
 
 
 def test_dask_workers_give_the_same_records_as_serial(probe, tmp_path):
-    distributed = pytest.importorskip("distributed")
+    import distributed  # a declared dependency: its absence fails the test, it does not skip it
+
     _, study = probe
     settings = OptimizerSettings("nsga2", 6, 2, 5)
     serial = optimize(study, settings, tmp_path / "serial.sqlite")
