@@ -19,7 +19,7 @@ from numba import njit
 from scipy.integrate import DOP853
 
 from reentry.trajectory.events import crossed, stop_values
-from reentry.trajectory.kernels import air_data, derivative, law_command, law_state
+from reentry.trajectory.kernels import air_data, borrowed, derivative, law_command, law_state
 
 _EPS4 = 4.0 * np.finfo(float).eps
 _stop_values = njit(cache=True, error_model="numpy")(stop_values)
@@ -244,11 +244,36 @@ def fly(y0, t_max, output_step, rtol, atol, d, fac, limits, tab):
     """One guided trajectory (as :func:`.integrate.fly_adaptive`) of the pack ``d``: output times,
     states (k, m), controls (α, σ) at each output, stop code (−1: step size underflow), RHS calls."""
     n = y0.size
-    w = law_state(d)
-    K, F = np.empty((16, n)), np.empty((7, n))
-    work, y, y_new, f_old, f = np.empty(n), y0.copy(), np.empty(n), np.empty(n), np.empty(n)
     n_max = int(t_max / output_step) + 3
     ts, ys, ctl = np.empty(n_max), np.empty((n, n_max)), np.empty((2, n_max))
+    K, F, bufs = np.empty((16, n)), np.empty((7, n)), np.empty((5, n))
+    bufs[1] = y0
+    w = law_state(d)
+    n_out, code, calls = _fly_loop(
+        t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w, ts, ys, ctl
+    )
+    return ts[:n_out], ys[:, :n_out], ctl[:, :n_out], code, calls
+
+
+@njit(cache=True, error_model="numpy")
+def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w, ts, ys, ctl):
+    """:func:`fly`'s steps on its arrays (alive in its frame, borrowed here: :func:`.kernels.borrowed`):
+    stages K, dense output F, bufs (5, n): work, y (the initial state), y_new, f_old, f; the work array w;
+    the outputs. Returns (outputs, stop code, RHS calls)."""
+    K, F, bufs, w, d, limits = (
+        borrowed(K),
+        borrowed(F),
+        borrowed(bufs),
+        borrowed(w),
+        borrowed(d),
+        borrowed(limits),
+    )
+    ts, ys, ctl = borrowed(ts), borrowed(ys), borrowed(ctl)
+    a, b, c, e3, e5, dd, a_x, c_x, b_row = tab
+    tab = (borrowed(a), borrowed(b), borrowed(c), borrowed(e3), borrowed(e5), borrowed(dd), borrowed(a_x))
+    tab = (*tab, borrowed(c_x), borrowed(b_row))
+    work, y, y_new, f_old, f = bufs[0], bufs[1], bufs[2], bufs[3], bufs[4]
+    n_max = ts.size
     stage(y, d, w, fac, f)
     K[0] = f
     _record(0, 0.0, y, d, w, fac, ts, ys, ctl)
@@ -260,7 +285,7 @@ def fly(y0, t_max, output_step, rtol, atol, d, fac, limits, tab):
         t_new, h_abs, c = _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, work, f)
         calls += c
         if t_new < t:
-            return ts[:n_out], ys[:, :n_out], ctl[:, :n_out], -1, calls
+            return n_out, -1, calls
         h = t_new - t
         g_new = _stops(y_new, d, fac, limits)
         finished = t_new >= t_max
@@ -277,7 +302,7 @@ def fly(y0, t_max, output_step, rtol, atol, d, fac, limits, tab):
                 _record(n_out, t_stop, work, d, w, fac, ts, ys, ctl)
                 n_out += 1
         if code or finished:
-            return ts[:n_out], ys[:, :n_out], ctl[:, :n_out], code, calls
+            return n_out, code, calls
         g_old = g_new
         # the law state advances once per accepted step, at its end
         r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y_new, d, fac)

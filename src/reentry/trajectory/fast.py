@@ -37,6 +37,7 @@ from reentry.trajectory.kernels import (
     CompiledLaw,
     aero_pack,
     air_data,
+    borrowed,
     derivative,
     law_command,
     law_state,
@@ -89,9 +90,24 @@ def _fly_one(y0, dt, t_max, out_step, d, limits, fac, heat_k, nose, record):
     n = y0.size
     n_rec = int(t_max / min(dt, out_step)) + 3 if record else 1
     ts, ys, ctl = np.empty(n_rec), np.empty((n, n_rec)), np.empty((2, n_rec))
-    y, y_new = y0.copy(), np.empty(n)
-    k = (np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n))
-    w = law_state(d)
+    y, bufs, w = y0.copy(), np.empty((6, n)), law_state(d)
+    peaks, t, code, i_rec = _fly_loop(
+        y, dt, t_max, out_step, d, limits, fac, heat_k, nose, record, bufs, w, ts, ys, ctl
+    )
+    return peaks[0], peaks[1], peaks[2], t, y, code, ts[:i_rec], ys[:, :i_rec], ctl[:, :i_rec]
+
+
+@njit(cache=True, error_model="numpy")
+def _fly_loop(y, dt, t_max, out_step, d, limits, fac, heat_k, nose, record, bufs, w, ts, ys, ctl):
+    """:func:`_fly_one`'s steps on its arrays (alive in its frame, borrowed here: :func:`.kernels.borrowed`):
+    y (updated to the end state), bufs (6, n): the RK4 stages, work and new state; w: the work array.
+    Returns (peaks, end time, stop code, records)."""
+    y, bufs, w, d, limits = borrowed(y), borrowed(bufs), borrowed(w), borrowed(d), borrowed(limits)
+    ts, ys, ctl = borrowed(ts), borrowed(ys), borrowed(ctl)
+    n = y.size
+    n_rec = ts.size
+    y_new = bufs[5]
+    k = (bufs[0], bufs[1], bufs[2], bufs[3], bufs[4])
     g_old = _stops(y, d, fac, limits)
     peak_g, peak_q, peak_h = 0.0, 0.0, 0.0
     t, i_rec, code, last = 0.0, 0, 0, -1
@@ -106,7 +122,9 @@ def _fly_one(y0, dt, t_max, out_step, d, limits, fac, heat_k, nose, record):
             slot = math.floor(t / out_step + 1e-9)
             if slot > last and i_rec < n_rec - 1:
                 last = slot
-                ts[i_rec], ys[:, i_rec], ctl[0, i_rec], ctl[1, i_rec] = t, y, alpha, bank
+                ts[i_rec], ctl[0, i_rec], ctl[1, i_rec] = t, alpha, bank
+                for i in range(n):
+                    ys[i, i_rec] = y[i]
                 i_rec += 1
         else:
             peak_g = max(peak_g, math.sqrt(lift * lift + drag * drag + side * side) / G0)
@@ -118,18 +136,22 @@ def _fly_one(y0, dt, t_max, out_step, d, limits, fac, heat_k, nose, record):
         for j in range(4):
             if _crossed(g_old[j], g_new[j]):
                 frac = _crossing_weight(g_old[j], g_new[j])
-                y = y + frac * (y_new - y)
+                for i in range(n):
+                    y[i] = y[i] + frac * (y_new[i] - y[i])
                 t, code = t + frac * h, j + 1
                 break
         if code:
             break
         g_old = g_new
         t += h
-        y[:] = y_new
+        for i in range(n):
+            y[i] = y_new[i]
     if record and (i_rec == 0 or t > ts[i_rec - 1]):
-        ts[i_rec], ys[:, i_rec], ctl[0, i_rec], ctl[1, i_rec] = t, y, alpha, bank
+        ts[i_rec], ctl[0, i_rec], ctl[1, i_rec] = t, alpha, bank
+        for i in range(n):
+            ys[i, i_rec] = y[i]
         i_rec += 1
-    return peak_g, peak_q, peak_h, t, y, code, ts[:i_rec], ys[:, :i_rec], ctl[:, :i_rec]
+    return (peak_g, peak_q, peak_h), t, code, i_rec
 
 
 @njit(cache=True, parallel=True, error_model="numpy")

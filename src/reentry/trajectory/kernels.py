@@ -27,6 +27,8 @@ from typing import NamedTuple
 
 import numpy as np
 from numba import njit
+from numba.core import cgutils
+from numba.extending import intrinsic
 
 FloatArray = np.ndarray
 
@@ -77,6 +79,26 @@ W_SIZE = 16
 # law block, from D[LAW_AT]: kind, variable, points, reference rows, gains (13), normal (3), state0 (3),
 # law-aero sizes, then points, α, σ, reference speed, drag, slope, law-aero Mach, α, C_L, C_D
 L_KIND, L_VAR, L_NP, L_NR, L_GAINS, L_NORMAL, L_STATE0, L_NM, L_NA, L_DATA = 0, 1, 2, 3, 4, 17, 20, 23, 24, 25
+
+
+@intrinsic
+def borrowed(typingctx, arr):
+    """A view of the array ``arr`` that carries no reference (its meminfo is null), for the hot loops: the
+    caller keeps ``arr`` alive while the view is used. Every array passed to an inlined kernel, unpacked
+    from a tuple or rebound is otherwise reference-counted by an atomic increment and decrement, which
+    LLVM's reference-count pruning does not remove across the kernels' branches and loops (measured:
+    ~40 % of an RK4 step of the compiled path); on a view without meminfo they are a null test."""
+
+    def codegen(context, builder, sig, args):
+        src = context.make_array(sig.args[0])(context, builder, args[0])
+        dst = context.make_array(sig.return_type)(context, builder)
+        dst.meminfo = cgutils.get_null_value(dst.meminfo.type)
+        dst.parent = cgutils.get_null_value(dst.parent.type)
+        dst.nitems, dst.itemsize, dst.data = src.nitems, src.itemsize, src.data
+        dst.shape, dst.strides = src.shape, src.strides
+        return dst._getvalue()
+
+    return arr(arr), codegen
 
 
 @njit(cache=True, inline="always", error_model="numpy")
