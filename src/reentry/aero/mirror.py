@@ -101,6 +101,7 @@ def _solve_symmetric(
     group: MirrorGroup,
     preconditioners: dict | None = None,
     guess: FloatArray | None = None,
+    slivers: NDArray[np.bool_] | None = None,
 ) -> tuple[FloatArray, dict]:
     """Doublets (P, 3) of the three unit freestream directions from the mirror-reduced collocation
     equations of one panel per mirror orbit, ``d`` (n_char, R, R) and ``rhs`` (R, 3), and the
@@ -115,7 +116,9 @@ def _solve_symmetric(
     excited) instead of one of P: the LU costs 1/4 (two planes: 3/64) and the influence rows 1/2 (1/4);
     the solution is exactly symmetric. ``preconditioners``: LU factors by character of the same panels'
     systems on another body (another Göthert β), used to precondition GMRES instead of factorizing, from
-    the doublets ``guess`` (P, 3) where given."""
+    the doublets ``guess`` (P, 3), or the best combination of several (g, P, 3), where given;
+    ``slivers``: which of the representatives' equations are sliver rows (R,), kept with the factors so
+    that a body whose slivers differ corrects its preconditioner (:func:`solve_preconditioned`)."""
     preconditioners = preconditioners or {}
     column, signs, characters, keeps = _reduction(group, reps)
     out = np.zeros((group.images.shape[1], 3))
@@ -124,13 +127,17 @@ def _solve_symmetric(
         keep = keeps[c]
         a = d[c] if keep.all() else d[c][np.ix_(keep, keep)]
         b = np.ascontiguousarray(rhs[np.ix_(keep, ks)])
+        rows = None if slivers is None else np.asarray(slivers, bool)[keep]
         pre = preconditioners.get(chi_key)
         x = None
-        if pre is not None and pre[0].shape == a.shape:
-            start = None if guess is None else guess[np.ix_(reps[keep], ks)]
-            x = solve_preconditioned(a, b, pre, guess=start, fallback=False)
+        if pre is not None and pre.shape == a.shape:
+            start = None
+            if guess is not None:
+                g = np.asarray(guess)
+                start = g[..., reps[keep], :][..., ks]
+            x = solve_preconditioned(a, b, pre, guess=start, fallback=False, slivers=rows)
         if x is None:  # no preconditioner, or GMRES did not converge with it: factorize this one
-            factors[chi_key] = lu_single(a)
+            factors[chi_key] = lu_single(a, rows)
             x = solve_dense(a, b, lu=factors[chi_key])
         kept = np.cumsum(keep) - 1
         panels = np.nonzero(keep[column])[0]

@@ -182,8 +182,8 @@ class PotentialSolver:
     used (the identity alone with ``options.symmetry`` off). ``preconditioners``: the ``factors`` of a
     solver of the same panels on a nearby body (Göthert's rule at another β), which precondition GMRES
     in place of new factorizations; ``keep_factors``: keep this solver's LU factors (``factors``, by
-    character of the mirror group) for that use; ``guess``: the unit doublets (P, 3) of that solver,
-    GMRES's start."""
+    character of the mirror group) for that use; ``guess``: the unit doublets (P, 3) of that solver, or
+    of several (g, P, 3): GMRES starts from their least-residual combination."""
 
     def __init__(
         self,
@@ -221,7 +221,9 @@ class PotentialSolver:
         self.matrix_bytes = int(d.nbytes)
         # σ = −N d is linear in the freestream direction d, so μ = D⁻¹ S N d: three solves (one per axis)
         # give the doublets of every flight condition as a (P, 3) product
-        self.unit_doublets, factors = _solve_symmetric(d, rhs, reps, self.mirrors, preconditioners, guess)
+        self.unit_doublets, factors = _solve_symmetric(
+            d, rhs, reps, self.mirrors, preconditioners, guess, slivers[reps]
+        )
         del d
         self.factors = factors if keep_factors else {}
         self.collocation = cen
@@ -456,11 +458,12 @@ class GothertModel:
             if beta != first:
                 self.solver(first)
                 # by character, the factors of the nearest β that has them (the first body's, or one
-                # whose GMRES did not converge and was factorized), and the nearest β's doublets
+                # whose GMRES did not converge and was factorized)
                 for b in sorted(self._solvers, key=lambda b: -abs(b - beta)):
                     pre.update(self._solvers[b].factors)
-                near = min(self._solvers, key=lambda b: abs(b - beta))
-                guess = self._solvers[near].unit_doublets
+                # GMRES starts from the least-residual combination of every solved body's doublets (the
+                # nearest β's alone, unscaled, can be a worse start than zero)
+                guess = np.stack([s.unit_doublets for s in self._solvers.values()])
             body = self.mesh if beta == 1.0 else self.mesh.scaled((1.0, beta, beta))
             self._solvers[beta] = PotentialSolver(
                 body, self.options, self.mirrors, pre or None, keep_factors=True, guess=guess

@@ -1,0 +1,127 @@
+"""The panel method's fast linear algebra and influence rows (issue 14, the subsonic row) must leave the
+answer as the direct double-precision solve gives it: the block products and triangular solves against
+NumPy, the restructured influence rows against the unreduced kernel, the low-rank preconditioner
+correction against the inverse it stands for, and Göthert's rule on a coarse XV (whose compressed bodies
+change their sliver rows) against a double-precision LU of every body to 1e-6 in C_L, C_D and C_m."""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg
+
+import reentry.aero.panel_kernels as kernels
+import reentry.aero.potential as potential
+from reentry.aero import FlightConditions
+from reentry.aero.coefficients import AeroCoefficients, body_axes
+from reentry.aero.options import PotentialOptions
+from reentry.geometry import build_family
+
+
+def _matrix(n: int, seed: int = 0) -> np.ndarray:
+    """A dense second-kind matrix like the panel equations': −½ I plus a smaller smooth part."""
+    rng = np.random.default_rng(seed)
+    return -0.5 * np.eye(n) + 0.3 * rng.standard_normal((n, n)) / np.sqrt(n)
+
+
+def test_block_products_and_triangular_solves_match_numpy():
+    a = _matrix(301)
+    v = np.random.default_rng(1).standard_normal((3, 301))
+    assert np.allclose(kernels._products(a, v), v @ a.T, rtol=0.0, atol=1e-13)
+    assert np.allclose(kernels._products(a.astype(np.float32), v), v @ a.astype(np.float32).T.astype(float))
+    lu = kernels.lu_single(a)
+    exact = np.linalg.solve(a, v.T).T
+    assert np.abs(lu.solve(v) - exact).max() < 1e-5 * np.abs(exact).max()  # single-precision factors
+    x = kernels.solve_dense(a, v.T)  # refined to the double-precision solution
+    assert np.abs(x - exact.T).max() < 1e-12 * np.abs(exact).max()
+    assert np.abs(a @ x - v.T).max() < 1e-13 * np.abs(v).max()
+
+
+def test_corrected_preconditioner_inverts_the_matrix_with_the_replaced_rows():
+    factorized = _matrix(200, seed=2)
+    a = factorized + 0.01 * _matrix(200, seed=3)
+    slivers_f = np.zeros(200, bool)
+    slivers_f[[3, 50]] = True
+    slivers_a = slivers_f.copy()
+    slivers_a[[3, 7, 120, 121]] = [False, True, True, True]  # one sliver row gone, three new
+    pre = kernels._Preconditioner(a, kernels.lu_single(factorized, slivers_f), slivers_a)
+    assert sorted(pre.rows) == [3, 7, 120, 121]
+    m = factorized.copy()
+    m[pre.rows] = a[pre.rows]
+    v = np.random.default_rng(4).standard_normal((2, 200))
+    assert np.abs(pre(v) @ m.T - v).max() < 1e-4 * np.abs(v).max()
+    plain = kernels._Preconditioner(a, kernels.lu_single(factorized), None)  # no rows known: F⁻¹
+    assert plain.rows.size == 0
+    assert np.abs(plain(v) @ factorized.T - v).max() < 1e-4 * np.abs(v).max()
+    # GMRES with it reaches the double-precision solution, from one guess or the best mix of several
+    b = np.random.default_rng(5).standard_normal((200, 2))
+    exact = np.linalg.solve(a, b)
+    for guess in (None, 0.9 * exact, np.stack([0.5 * exact, np.ones_like(exact)])):
+        x = kernels.solve_preconditioned(
+            a, b, kernels.lu_single(factorized, slivers_f), guess=guess, slivers=slivers_a, fallback=False
+        )
+        assert x is not None and np.abs(a @ x - b).max() <= 1e-9 * np.abs(b).max()
+
+
+def test_reduced_influence_rows_match_the_unreduced_kernel():
+    """Without a reduction (every panel its own unknown) the restructured rows (point approximations
+    first, then the exact integrals of the near panels with their edges precomputed) give the doublet
+    matrix of :func:`_influence` and the source matrix applied to the normals."""
+    mesh = build_family("glider", {"panel_size_m": 0.6})
+    corners, nverts, diam, cen = kernels._flat_panels(mesh)
+    own = np.arange(mesh.n_panels, dtype=np.int64)
+    nrm = np.ascontiguousarray(mesh.normals)
+    d, s = kernels._influence(cen, corners, nverts, nrm, cen, mesh.areas, diam, 6.0, own)
+    a, rhs = kernels._reduced_influence(
+        cen, corners, nverts, nrm, cen, mesh.areas, diam, 6.0, own, own, np.ones((1, mesh.n_panels))
+    )
+    assert np.abs(a[0] - d).max() < 1e-14 * np.abs(d).max()
+    assert np.abs(rhs - s @ nrm).max() < 1e-13 * np.abs(s @ nrm).max()
+
+
+def _lift_drag_moment(sums, conditions, reference):
+    """(C_L, C_D, C_m) of the Göthert sums (n, 6), as the panel-method coefficients are formed."""
+    coeffs = AeroCoefficients.from_body(conditions, body_axes(sums, reference), reference)
+    return coeffs.CL, coeffs.CD, coeffs.Cm
+
+
+def test_gothert_coefficients_match_double_precision_solves(monkeypatch):
+    """A coarse XV (2,760 panels, sliver rows that change with β): the fast path (single-precision LU of
+    the first body, mixed-precision block GMRES with the corrected preconditioner for the others) against
+    a double-precision LU solve of every body's reduced systems."""
+    mesh = build_family("hypersonic_xv", {"panel_size_m": 0.5, "wing_resolution": 6})
+    options = PotentialOptions(compressibility="gothert", base_tags=("base",))
+    conditions = FlightConditions.grid(
+        [0.3, 0.5, 0.85], np.radians([0.0, 6.0, 12.0]), np.radians([0.0, 3.0]), np.nan
+    )
+    from reentry.aero import mirror
+
+    corrected = []
+    build = kernels._Preconditioner
+
+    def counted(a, lu, slivers):
+        p = build(a, lu, slivers)
+        corrected.append(p.rows.size)
+        return p
+
+    potential.clear_solver_cache()
+    monkeypatch.setattr(kernels, "_Preconditioner", counted)
+    fast = potential.GothertModel(mesh, options)
+    fast_sums = fast.coefficients_sums(conditions, mesh.reference, "trefftz", options.base_tags)
+    assert len(corrected) == 6 and min(corrected) > 0  # three bodies × even and odd, all corrected
+    potential.clear_solver_cache()
+
+    def direct(d, rhs, *_, **__):
+        return scipy.linalg.solve(d, rhs)
+
+    monkeypatch.setattr(mirror, "solve_dense", direct)
+    monkeypatch.setattr(mirror, "solve_preconditioned", direct)
+    slow = potential.GothertModel(mesh, options)
+    slow_sums = slow.coefficients_sums(conditions, mesh.reference, "trefftz", options.base_tags)
+    potential.clear_solver_cache()
+    assert np.abs(fast_sums - slow_sums).max() < 1e-8 * np.abs(slow_sums).max()
+    for f, s in zip(
+        _lift_drag_moment(fast_sums, conditions, mesh.reference),
+        _lift_drag_moment(slow_sums, conditions, mesh.reference),
+        strict=True,
+    ):
+        assert np.all(np.abs(f - s) <= 1e-6 * np.abs(s) + 1e-10)
