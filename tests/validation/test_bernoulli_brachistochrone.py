@@ -94,3 +94,17 @@ def test_brachistochrone_mesh_refinement(method, start, tol):
     # the coarse optimum was worse than the refined one
     t_star = closed_form_time()
     assert abs(coarse.phase("descent").duration - t_star) > abs(ref.result.phase("descent").duration - t_star)
+
+
+def test_brachistochrone_unexpanded_nlp_gives_the_expanded_solution():
+    """``SolverOptions(expand=False)`` keeps the per-node dynamics as one mapped function (the memory-lean
+    form for large dynamics); the NLP is the same, so IPOPT reaches the same optimum as with the
+    expanded SX graph, to the solver's tolerance, and both meet the closed form."""
+    expanded = solve(problem(20), SolverOptions("hermite-simpson"))
+    mapped = solve(problem(20), SolverOptions("hermite-simpson", expand=False))
+    assert expanded.success and mapped.success, (expanded.message, mapped.message)
+    assert mapped.phase("descent").duration == pytest.approx(expanded.phase("descent").duration, rel=1e-9)
+    assert mapped.phase("descent").duration == pytest.approx(closed_form_time(), rel=1e-4)
+    for name in ("x", "y", "v"):
+        assert np.allclose(mapped.phase("descent").states[name], expanded.phase("descent").states[name],
+                           atol=1e-7)  # fmt: skip

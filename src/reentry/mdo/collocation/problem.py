@@ -224,7 +224,11 @@ class SolverOptions:
     """Transcription ``method`` ("hermite-simpson", "trapezoid" or "radau", with ``radau_degree``
     points per interval), ``eliminate_decoupled`` (take the states that feed back into nothing out of
     the NLP and rebuild them after the solve by the same quadrature: see :mod:`.transcription`) and
-    IPOPT settings (``ipopt``: further IPOPT options by name, e.g. ``{"mu_strategy": "adaptive"}``)."""
+    IPOPT settings (``ipopt``: further IPOPT options by name, e.g. ``{"mu_strategy": "adaptive"}``).
+    ``expand``: build the NLP as one SX graph (fastest evaluations; the default) or keep the per-node
+    dynamics as one mapped function (memory grows linearly with the mesh: for large dynamics, such as
+    001's with its mass model and 103 surface coefficients in every node, the expanded Hessian of a
+    fine mesh does not fit in memory)."""
 
     method: str = "hermite-simpson"
     radau_degree: int = 3
@@ -234,6 +238,7 @@ class SolverOptions:
     print_level: int = 0
     linear_solver: str = "mumps"
     ipopt: Mapping[str, object] = field(default_factory=dict)
+    expand: bool = True
 
     def __post_init__(self) -> None:
         if self.method not in METHODS:

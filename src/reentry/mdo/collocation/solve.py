@@ -95,7 +95,7 @@ def solve(problem: Problem, options: SolverOptions | None = None) -> Collocation
     tr = transcribe(problem, opt)
     w, g, w0, lbw, ubw, lbg, ubg = tr.nlp.arrays()
     ipopt = {
-        "expand": True,
+        "expand": opt.expand,
         "print_time": False,
         "ipopt.print_level": opt.print_level,
         "ipopt.sb": "yes",
