@@ -3,11 +3,19 @@
 
 It takes the Butcher tableau, error weights and dense-output coefficients of ``scipy.integrate.DOP853``
 and follows the same step-size control as SciPy's driver (initial step of Hairer's algorithm, error
-norm ‖err5‖²/√(‖err5‖² + 0.01 ‖err3‖²), safety 0.9, factors within [0.2, 10], exponent −1/8), so
-that the reference path and this one take the same steps up to round-off: the law state, which
-advances once per accepted step at its end, then latches at the same step. The controls at every stage
-are the law's command with the law state frozen over the step (as the reference). Stops are located on
-the 7th-order dense output by Brent's method to 4 ε, the accuracy of the reference's ``brentq``.
+norm ‖err5‖²/√(‖err5‖² + 0.01 ‖err3‖²), safety 0.9, factors within [0.2, 10], exponent −1/8), with one
+difference: the piecewise-linear tables the right-hand side reads (the law's schedule, the drag
+reference on speed, the aerodynamic tables on Mach and α) have kinks at their nodes, and a step whose
+error estimate spans one is usually rejected (003 guided entry: 583 rejected steps of 1239, 430 of
+them across a node of the 120-node drag reference); here a step's first trial ends at the next node
+when its crossing, extrapolated linearly from the step's start, falls inside it (:func:`.kernels.
+node_time`), so the kink lies on a step boundary (003: 622 accepted + 141 rejected, 10,772 RHS calls
+instead of 16,676). The steps then differ from the reference's where a node is crossed; both are
+solutions to the tolerance (003 to 1200 s, rtol 1e-9: final states 2.7e-7 apart, the reference 5.4e-7
+from a 1e-12 solution, this path 2.7e-7). The controls at every stage are the law's command with the
+law state frozen over the step (as the reference); the law state advances once per accepted step, at
+its end. Stops are located on the 7th-order dense output by Brent's method to 4 ε, the accuracy of the
+reference's ``brentq``. The step loop runs on borrowed views of its arrays (:func:`.kernels.borrowed`).
 """
 
 from __future__ import annotations
@@ -19,7 +27,11 @@ from numba import njit
 from scipy.integrate import DOP853
 
 from reentry.trajectory.events import crossed, stop_values
-from reentry.trajectory.kernels import air_data, borrowed, derivative, law_command, law_state
+from reentry.trajectory.kernels import air_data, borrowed, derivative, law_command, law_state, node_time
+
+#: a trial step is cut to end at the predicted crossing of a table node (:func:`.kernels.node_time`) when
+#: that falls within the step, beyond this fraction of it (a kink at a step's very start costs nothing)
+NODE_MIN_FRACTION = 1e-3
 
 _EPS4 = 4.0 * np.finfo(float).eps
 _stop_values = njit(cache=True, error_model="numpy")(stop_values)
@@ -205,9 +217,15 @@ def _record(k, t, y, d, w, fac, ts, ys, ctl):
 
 @njit(cache=True, error_model="numpy")
 def _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, work, f):
-    """SciPy's step-size loop: (t_new, next |h|, RHS calls), t_new < t when the step became too small"""
+    """SciPy's step-size loop: (t_new, next |h|, RHS calls), t_new < t when the step became too small;
+    the first trial cut to end on a table node (:data:`NODE_MIN_FRACTION`)"""
     min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
     rejected, calls = False, 0
+    # the piecewise-linear tables put kinks in the right-hand side, which an error estimate across one
+    # rejects: the first trial ends at the next node when its crossing, extrapolated from K[0], is inside
+    tau = node_time(y, K[0], d, fac)
+    if NODE_MIN_FRACTION * h_abs < tau < h_abs:
+        h_abs = tau
     while True:
         # written so that a NaN step (from a NaN error estimate) also ends the loop as a failure
         if not h_abs >= min_step:

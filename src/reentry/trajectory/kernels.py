@@ -286,6 +286,72 @@ def derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, w, fac, out):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
+def _time_to_node(x, rate, d, o, n):
+    """time [s] for x, moving at ``rate``, to reach the next node of the axis d[o:o+n] ahead of it (inf
+    when none is ahead)"""
+    if rate > 0.0:
+        if x >= d[o + n - 1]:
+            return math.inf
+        j = 0 if x < d[o] else _find(x, d, o, n) + 1
+        return (d[o + j] - x) / rate
+    if rate < 0.0:
+        if x <= d[o]:
+            return math.inf
+        if x > d[o + n - 1]:
+            j = n - 1
+        else:
+            j = _find(x, d, o, n)
+            j = j if d[o + j] < x else j - 1
+        return (d[o + j] - x) / rate if j >= 0 else math.inf
+    return math.inf
+
+
+@njit(cache=True, error_model="numpy")
+def node_time(y, f, d, fac):
+    """Predicted time [s] from the state y, moving at dy/dt = f, to the next node of a piecewise-linear
+    table the right-hand side reads (each table's variable extrapolated linearly): the law's schedule
+    (speed, Mach or altitude; its α too), the drag-tracking reference (speed) and the law's and the
+    vehicle's aerodynamic tables (Mach, α; α as the schedule's α_ref, the vehicle's α axis only where
+    the law flies α_ref itself). The right-hand side has a kink there; inf when none is ahead."""
+    if d[PLANAR] != 0.0:
+        v, v_dot, h, h_dot = y[2], f[2], y[1], f[1]
+    else:
+        v, v_dot, h, h_dot = y[3], f[3], y[0] - d[RADIUS], f[0]
+    n_atm = int(d[ATM_N])
+    s = min(max((h - d[ATM_H0]) / d[ATM_DH], 0.0), n_atm - 1.0)
+    i = min(int(s), n_atm - 2)
+    sa = int(d[ATM_SOUND]) + i
+    a = d[sa] + (s - i) * (d[sa + 1] - d[sa])
+    a_dot = (d[sa + 1] - d[sa]) / d[ATM_DH] * h_dot
+    mach, mach_dot = v / a, v_dot / a - v * a_dot / (a * a)
+    o = int(d[LAW_AT])
+    var, n = d[o + L_VAR], int(d[o + L_NP])
+    x, x_dot = (v, v_dot) if var == 0.0 else ((mach, mach_dot) if var == 1.0 else (h, h_dot))
+    p = o + L_DATA
+    tau = _time_to_node(x, x_dot, d, p, n)
+    # α_ref and its rate on the schedule's interval
+    if x <= d[p] or x >= d[p + n - 1]:
+        alpha0, alpha_dot = interp1(x, d, p, p + n, n), 0.0
+    else:
+        j = _find(x, d, p, n)
+        slope = (d[p + n + j + 1] - d[p + n + j]) / (d[p + j + 1] - d[p + j])
+        alpha0, alpha_dot = interp1(x, d, p, p + n, n), slope * x_dot
+    oa, nm, na = int(d[AERO_AT]), int(d[AERO_NM]), int(d[AERO_NA])
+    tau = min(tau, _time_to_node(mach, mach_dot, d, oa, nm))
+    tracking = d[o + L_KIND] == DRAG_TRACKING
+    if not tracking or d[o + L_GAINS + 2] == 0.0:
+        tau = min(tau, _time_to_node(alpha0, alpha_dot, d, oa + nm, na))
+    if tracking:
+        nr = int(d[o + L_NR])
+        ref = p + 3 * n
+        tau = min(tau, _time_to_node(v, v_dot, d, ref, nr))
+        ol, lm, la = ref + 3 * nr, int(d[o + L_NM]), int(d[o + L_NA])
+        tau = min(tau, _time_to_node(mach, mach_dot, d, ol, lm))
+        tau = min(tau, _time_to_node(alpha0, alpha_dot, d, ol + lm, la))
+    return tau
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach):
     """(α, σ) of the law at a flight state, its law state w[0:3] frozen; the new law state goes into
     w[3:6]. Compiled copy of the laws' ``command`` (Schedule, ConstantAttitude, DragTracking with
