@@ -11,7 +11,12 @@ process each (target < 10 s, no panel-limit error), wall and CPU seconds; for th
 algorithm in the same run (the meshes above 12,000 panels were refused by it). Timings on a loaded
 machine are inflated: compare the ratios, and CPU seconds over wall seconds.
 
-Run: python benchmarks/bench_potential.py [--vehicles-only | --solver-only]
+Part 3 (``--split FILE ...``): where the seconds of ``reentry aero FILE --mach 0.5`` go, in a fresh
+process each: imports (with numba's cache loads), influence rows (with the wake's Kutta terms), LU
+factorizations, the first body's refined solves, the other bodies' GMRES (with its preconditioner setup),
+gradient operators, and the rest (mesh, coefficients, output), wall and CPU seconds.
+
+Run: python benchmarks/bench_potential.py [--vehicles-only | --solver-only | --split FILE ...]
 """
 
 from __future__ import annotations
@@ -141,7 +146,8 @@ def _cli(path: str, previous: bool = False) -> tuple[int, float, float, str]:
     )
     if previous:
         code += (
-            "p.solve_preconditioned = lambda d, rhs, lu, **_: p.solve_dense(d, rhs)\n"
+            "import reentry.aero.mirror as m\n"
+            "m.solve_preconditioned = lambda d, rhs, lu, **_: m.solve_dense(d, rhs)\n"
             "o.PotentialOptions.__post_init__ = (lambda f: lambda self: "
             "(object.__setattr__(self, 'symmetry', False), f(self)))(o.PotentialOptions.__post_init__)\n"
         )
@@ -173,7 +179,52 @@ def vehicles_part() -> None:
         print(line + status, flush=True)
 
 
+_SPLIT_CHILD = """
+import sys, time
+w0, c0 = time.perf_counter(), time.process_time()
+from reentry.cli.main import main
+import reentry.aero.mirror as m, reentry.aero.panel_kernels as k, reentry.aero.potential as p
+phases = {"imports": [time.perf_counter() - w0, time.process_time() - c0]}
+def timed(module, name, label):
+    f = getattr(module, name)
+    def g(*a, **kw):
+        w, c = time.perf_counter(), time.process_time()
+        try:
+            return f(*a, **kw)
+        finally:
+            e = phases.setdefault(label, [0.0, 0.0])
+            e[0] += time.perf_counter() - w
+            e[1] += time.process_time() - c
+    setattr(module, name, g)
+timed(p, "_collocation_system", "influence rows")
+timed(m, "lu_single", "LU factorizations")
+timed(m, "solve_dense", "first body's refined solves")
+timed(m, "solve_preconditioned", "other bodies' GMRES")
+timed(p, "_gradient_operator", "gradient operators")
+w, c = time.perf_counter(), time.process_time()
+main(["aero", sys.argv[1], "--mach", "0.5", "--json"])
+total = [time.perf_counter() - w, time.process_time() - c]
+phases["rest (mesh, coefficients, output)"] = [t - sum(v[i] for n, v in phases.items() if n != "imports")
+                                              for i, t in enumerate(total)]
+for name, (wall, cpu) in phases.items():
+    print(f"  {name} | {wall:.2f} s | {cpu:.2f} CPU-s", file=sys.stderr)
+print(f"  total | {total[0] + phases['imports'][0]:.2f} s | {total[1] + phases['imports'][1]:.2f} CPU-s",
+      file=sys.stderr)
+"""
+
+
+def split_part(paths: list[str]) -> None:
+    """Part 3: the wall and CPU split of ``reentry aero PATH --mach 0.5`` by phase, a fresh process each."""
+    for path in paths:
+        run = subprocess.run([sys.executable, "-c", _SPLIT_CHILD, path], capture_output=True, text=True)
+        print(f"{path}: phase | wall | CPU")
+        print("\n".join(line for line in run.stderr.splitlines() if line.startswith("  ")), flush=True)
+
+
 if __name__ == "__main__":
+    if "--split" in sys.argv:
+        split_part(sys.argv[sys.argv.index("--split") + 1 :])
+        sys.exit(0)
     if "--vehicles-only" not in sys.argv:
         solver_part()
     if "--solver-only" not in sys.argv:

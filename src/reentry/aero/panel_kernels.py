@@ -1,5 +1,6 @@
 """Kernels of the potential-flow panel method (:mod:`.potential`): exact influence integrals of flat
-panels of constant-strength sources and doublets, compiled with numba.
+panels of constant-strength sources and doublets, compiled with numba, and the dense linear algebra of
+its systems (single-precision LU with refinement, mixed-precision block GMRES for the Göthert bodies).
 
 Doublet: the solid angle by Van Oosterom & Strackee (1983, *IEEE Trans. Biomed. Eng.* 30); source: the
 edge-log formula of Newman (1986, *J. Eng. Math.* 20), ∫ dS/r = Σ_k δ_k ln((r_k + r_k+1 + l_k) /
@@ -463,15 +464,18 @@ class _Preconditioner:
             unit = np.zeros((n, self.rows.size), np.float32)
             unit[self.rows, np.arange(self.rows.size)] = 1.0
             # F⁻¹ E_S by LAPACK's triangular solves of many columns (BLAS 3), trans=1: the factors are Fᵀ's
-            self.w = scipy.linalg.lu_solve((lu.lu, lu.piv), unit, trans=1, check_finite=False).astype(float)
-            self.a_rows = np.ascontiguousarray(a[self.rows])
-            self.capacitance = scipy.linalg.lu_factor(self.a_rows @ self.w, check_finite=False)
+            w = scipy.linalg.lu_solve((lu.lu, lu.piv), unit, trans=1, check_finite=False)
+            self.w = np.ascontiguousarray(w, dtype=np.float64)  # (n, |S|)
+            self.a_rows = np.ascontiguousarray(a[self.rows])  # (|S|, n)
+            # the small dense products of each application by the numba kernel, not BLAS (whose threads
+            # cost more than the work at these sizes on a loaded machine)
+            self.capacitance_inverse = np.ascontiguousarray(np.linalg.inv(self.a_rows @ self.w))
 
     def __call__(self, v: FloatArray) -> FloatArray:
         u = self.lu.solve(v)
         if self.rows.size:
-            z = scipy.linalg.lu_solve(self.capacitance, (u @ self.a_rows.T - v[:, self.rows]).T)
-            u -= (self.w @ z).T
+            y = _products(self.capacitance_inverse, _products(self.a_rows, u) - v[:, self.rows])
+            u -= _products(self.w, y)
         return u
 
 

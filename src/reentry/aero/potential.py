@@ -21,9 +21,13 @@ Mirror symmetry: a mesh that is its own mirror image about y = 0 (and z = 0), as
 is, is solved by the even and odd parts of the flow: one dense system of the panels of one side (a
 quarter) per part, built directly in the reduced unknowns, so that the influence rows cost 1/2 (1/4) and
 the factorization 1/4 (3/64) of the full system's, and the solution at zero sideslip is exactly
-symmetric (C_Y, C_l, C_n of round-off). Göthert's rule factorizes its first body only and solves the
-others, the same panels compressed, by GMRES preconditioned with that factorization; solved bodies are
-kept per process by mesh digest.
+symmetric (C_Y, C_l, C_n of round-off). Göthert's rule factorizes its first body only (single-precision
+LU, refined to the double-precision solution) and solves the others, the same panels compressed, by GMRES
+preconditioned with that factorization: mixed precision (Krylov passes on the matrix's float32 copy,
+refined in float64 to a residual of 1e-10), every freestream axis of a character in lockstep (one pass
+over the matrix per step), the preconditioner corrected by a low-rank update where the compressed body
+has other sliver rows, the start the least-residual mix of the solved bodies' doublets (see
+:mod:`reentry.aero.panel_kernels`); solved bodies are kept per process by mesh digest.
 
 Panel integrals are exact for flat polygons (each panel is projected onto its mean plane): the doublet
 is the solid angle by Van Oosterom & Strackee (1983, *IEEE Trans. Biomed. Eng.* 30), the source the
