@@ -136,11 +136,14 @@ def test_codesign_models_load_the_surfaces_file_and_need_no_entry_state(tmp_path
     from reentry.mdo.collocation import xv
 
     data = json.loads((ROOT / "tests" / "mdo" / "data" / "xv_surface_samples.json").read_text())
-    data["key"] = {"samples": 10, "seed": 5, "engines": 2, "mesh": {}, "version": xv.SURFACES_VERSION}
+    # the test data's vehicles have the family's engine station, 0.3 (the key names it, as the case does)
+    data["key"] = {"samples": 10, "seed": 5, "engines": 2, "mesh": {}, "version": xv.SURFACES_VERSION,
+                   "engine_station": 0.3}  # fmt: skip
     (tmp_path / "s.json").write_text(json.dumps(data))
     text = XV.read_text()
     keep = [ln for ln in text.splitlines() if not ln.startswith(("surface_samples", "surfaces_file"))]
     extra = '[codesign]\nsurface_samples = 10\nsurface_seed = 5\nsurfaces_file = "s.json"'
+    extra += "\nengine_station = 0.3"
     (tmp_path / "xv.toml").write_text("\n".join(keep).replace("[codesign]", extra) + "\n")
     case = load(tmp_path / "xv.toml")
     models = models_of(case, tmp_path, "xv.toml")
@@ -174,3 +177,23 @@ def test_codesign_report_page_with_and_without_reintegration(tmp_path, phases):
     assert "mass wing [kg]" in page and "gross_mass" in page
     assert ("Re-integration" in page) == bool(phases)
     assert ("p1 relative_defect" in page) == bool(phases)
+
+
+def test_codesign_report_page_shows_the_last_converged_step(tmp_path):
+    """When a later step of the sequence fails, the page gives the design and re-integration of the last
+    step that converged beside the failed step's message."""
+    from reentry.cli.codesign import _flat
+    from reentry.cli.trajopt import _html
+
+    c = {
+        "step": "design",
+        "gross_mass_kg": 2977.0,
+        "parameters": {"gross_mass": 2977.0, "length": 9.0},
+        "reintegration": [{"phase": "acceleration", "position_defect_m": 16.4e3, "relative_defect": 0.041}],
+    }
+    s = {"message": "no solution", "parameters": {"gross_mass": 3000.0}, "masses_kg": {"wing": 90.0},
+         "reintegration": [], "phases": {}, "converged_step": c}  # fmt: skip
+    page = _html(tmp_path / "r.html", "xv", _flat(s), []).read_text()
+    assert "last converged step (design) gross_mass" in page and "2977.0" in page
+    assert "last converged step (design) acceleration relative_defect" in page
+    assert "<td>0.041</td>" in page

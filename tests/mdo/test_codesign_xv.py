@@ -2,6 +2,7 @@
 is built from, checked against the numeric models they stand for."""
 
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import casadi as ca
@@ -199,3 +200,57 @@ def test_the_problem_transcribes_with_its_constraints_finite_at_the_guess(models
     fixed = {q.name for q in held.parameters if q.bounds[0] == q.bounds[1]}
     assert fixed == {"length", *xv.SHAPE_PARAMETERS}
     assert "tank_volume" not in {c.name for c in held.constraints}
+
+
+def test_solve_steps_cap_the_acceleration_on_the_coarse_mesh_only():
+    """The coarse steps hold the acceleration below ``coarse_duration_max`` (a coarse mesh steps over the
+    transonic thrust deficit in a long phase); the last step is the study itself, its duration free;
+    trim and stability come after the free design; the held airframe only when asked."""
+    study = xv.XVStudy(intervals=(80, 80))
+    steps = xv.solve_steps(study)
+    names = [n for n, _, _ in steps]
+    assert names == ["design", "design, tank", "design, trimmed", "design, full mesh"]
+    for _, st, held in steps[:-1]:
+        assert st.intervals == (40, 40) and not held
+        assert st.acceleration_duration == (60.0, study.coarse_duration_max)
+    assert not steps[0][1].trim and not steps[0][1].tank and steps[1][1].tank
+    assert steps[2][1].trim and steps[2][1].stability
+    assert steps[-1][1] is study and steps[-1][1].acceleration_duration == (60.0, 3000.0)
+    held = xv.solve_steps(replace(study, trim=False, stability=False, tank=False), hold_first=True)
+    expected = [("held airframe", True), ("design", False), ("design, full mesh", False)]
+    assert [(n, h) for n, _, h in held] == expected
+    # a study on the coarse mesh with its duration already within the cap has nothing left to refine
+    small = replace(study, intervals=(40, 40), trim=False, stability=False, tank=False,
+                    acceleration_duration=(60.0, 1000.0))  # fmt: skip
+    assert [n for n, _, _ in xv.solve_steps(small)] == ["design"]
+
+
+def test_trimmed_and_fine_steps_are_not_expanded():
+    """The expanded SX Hessian of 001's NLP outgrew the machine's memory with trim at 40 intervals and
+    without at 120 (measured: 10.8 GB, > 15 GB): those steps keep the mapped form."""
+    study = xv.XVStudy(intervals=(40, 40), trim=False, stability=False)
+    assert xv.expanded(study)
+    assert not xv.expanded(replace(study, trim=True))
+    assert not xv.expanded(replace(study, stability=True))
+    assert not xv.expanded(replace(study, intervals=(xv.EXPANDED_INTERVALS + 1,) * 2))
+
+
+def test_the_case_files_engine_station_puts_table_3s_cg_at_57_percent(models):
+    """001 §III: the pitching moment is taken "about the c.g. of the vehicle (57% of the fuselage
+    length)" of Table 3's two-engine optimum. The [codesign] default engine station (0.42 l_f) puts the
+    study's mass model's c.g. there for Table 3's geometry and masses (the propellant aboard); the
+    family's default 0.3 puts it near 50 %, where no elevon within 001's ±10° trims the supersonic
+    flight (measured on the study's surfaces)."""
+    from reentry.config.trajopt_spec import CodesignSpec
+
+    station = CodesignSpec().engine_station
+    p = {**xv.TABLE3_TWO_ENGINE, "max_load_factor": 3.0, "max_thrust": 45e3}
+
+    def cg(s):
+        m, x = xv.masses(xv.XVStudy(fixed={"engine_station": s}), models, p, np)
+        return sum(float(m[k]) * float(x[k]) for k in m) / sum(float(v) for v in m.values()) / p["length"]
+
+    assert cg(station) == pytest.approx(0.57, abs=0.005)
+    assert cg(0.3) < 0.52
+    m, _ = xv.masses(xv.XVStudy(fixed={"engine_station": station}), models, p, np)
+    assert sum(float(v) for v in m.values()) == pytest.approx(3744.0, rel=0.01)  # Table 3's gross mass

@@ -33,6 +33,10 @@ class CodesignRun:
     mesh_masses: dict
     reintegration: tuple[Reintegration, ...]
     steps: tuple[tuple[str, bool, int], ...]
+    converged: CollocationResult | None = None
+    """the last step that converged, when a later one did not (its design and flight, re-integrated in
+    ``converged_reintegration``); None when the whole sequence converged or its first step failed"""
+    converged_reintegration: tuple[Reintegration, ...] = ()
 
 
 def study_of(case: CaseFile) -> xv.XVStudy:
@@ -54,6 +58,7 @@ def study_of(case: CaseFile) -> xv.XVStudy:
         approach=(s.approach_altitude_max_m, s.approach_speed_max_m_s),
         length=(s.length_min_m, s.length_max_m),
         intervals=(s.intervals, s.intervals),
+        fixed={"engine_station": s.engine_station},
     )
 
 
@@ -75,7 +80,8 @@ def _fixed(spec) -> dict:
     boxes sized for 001's intake area per engine at l_f = 10 m (Table 3's two-engine 0.393 m² total
     at 11.97 m, scaled by similarity: the surfaces do not take A_PCTJ, as 001's do not)."""
     per_engine = 0.393 * (10.0 / 11.97) ** 2 / spec.engine_count
-    return {**SURFACE_MESH, "engine_count": spec.engine_count, "engine_intake_area_m2": per_engine}
+    return {**SURFACE_MESH, "engine_count": spec.engine_count, "engine_intake_area_m2": per_engine,
+            "engine_station": spec.engine_station}  # fmt: skip
 
 
 #: the highest altitude the study's flight may reach [m] (the NLP's bound is 40 km); the atmosphere must
@@ -99,7 +105,8 @@ def models_of(case: CaseFile, base_dir: str | Path, source: str, progress=None) 
     spec = case.codesign
     path = Path(base_dir) / spec.surfaces_file
     key = {"samples": spec.surface_samples, "seed": spec.surface_seed, "engines": spec.engine_count,
-           "mesh": SURFACE_MESH, "version": xv.SURFACES_VERSION}  # fmt: skip
+           "mesh": SURFACE_MESH, "version": xv.SURFACES_VERSION,
+           "engine_station": spec.engine_station}  # fmt: skip
     samples = xv.load_samples(path, key)
     if samples is None:
         samples = xv.sample_surfaces(_surface_inputs(spec), spec.engine_count, _fixed(spec), progress)
@@ -118,7 +125,7 @@ def mesh_masses(study: xv.XVStudy, parameters: dict) -> dict:
     from reentry.mass.hypersonic import HypersonicInputs, hypersonic_components
 
     geom = xv.geometry_of(parameters)
-    params = {**geom, "engine_count": study.engine_count,
+    params = {**study.fixed, **geom, "engine_count": study.engine_count,
               "engine_intake_area_m2": parameters["intake_area"] / study.engine_count}  # fmt: skip
     mesh, quantities = vehicle_geometry("hypersonic_xv", params)
     vehicle = vehicle_from_mesh("xv", "hypersonic_xv", params, mesh, quantities)
@@ -172,9 +179,10 @@ def run_codesign(
     print_level: int = 0,
     progress=None,
 ) -> CodesignRun:
-    """Solve the case's ``[codesign]`` problem in :func:`reentry.mdo.collocation.xv.solve_xv`'s steps (held
-    airframe, design, tank, trim and stability on a coarse mesh, then the case's mesh); the vehicle's mass
-    rows by the NLP and by the numeric model on its mesh; both phases re-integrated when it converges."""
+    """Solve the case's ``[codesign]`` problem in :func:`reentry.mdo.collocation.xv.solve_xv`'s steps
+    (design, tank, trim and stability on a coarse mesh, then the case's mesh); the vehicle's mass rows by
+    the NLP and by the numeric model on its mesh; both phases re-integrated when it converges, else the
+    last converged step's (kept beside the failed step's violations)."""
     if case.codesign is None:
         raise CaseFileError(source, "codesign", "needs a [codesign] table")
     study = study_of(case)
@@ -185,8 +193,13 @@ def run_codesign(
     atmosphere = _atmosphere(case, base_dir, source)
     method = TRANSCRIPTIONS[transcription or "hs"]
     opts = SolverOptions(method, max_iterations=case.codesign.max_iterations, print_level=print_level)
-    result, steps = xv.solve_xv(study, models, planet, opts)
+    result, steps, converged = xv.solve_xv(study, models, planet, opts)
     p = dict(result.parameters)
     numeric = {k: float(v) for k, v in xv.masses(study, models, p, np)[0].items()}
     rei = _reintegrate(result, study, models, planet, atmosphere) if result.success else ()
-    return CodesignRun(result, study, xv.geometry_of(p), numeric, mesh_masses(study, p), rei, tuple(steps))
+    if result.success or converged is None:
+        converged, earlier = None, ()
+    else:
+        earlier = _reintegrate(converged, study, models, planet, atmosphere)
+    return CodesignRun(result, study, xv.geometry_of(p), numeric, mesh_masses(study, p), rei, tuple(steps),
+                       converged, earlier)  # fmt: skip

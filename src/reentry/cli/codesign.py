@@ -20,6 +20,10 @@ TSUCHIYA_2009 = {
 }
 
 
+#: prefixes of the NLP's auxiliary parameters (surface coefficients and geometry values)
+_AUX = ("aero_", "geo_")
+
+
 def summary(run) -> dict:
     """The JSON summary: solution, vehicle, masses (NLP and the mesh's numeric model), 001's figures,
     the flight's features, re-integration."""
@@ -33,6 +37,19 @@ def summary(run) -> dict:
         s["tsuchiya_2009"] = {"gross_mass_kg": paper[0], "fuselage_length_m": paper[1]}
     s["solves"] = [{"step": n, "success": ok, "iterations": it} for n, ok, it in run.steps]
     s["features"] = features(run.result)
+    if run.converged is not None:
+        c = run.converged
+        s["converged_step"] = {
+            "step": next(n for n, ok, _ in reversed(run.steps) if ok),
+            "gross_mass_kg": float(c.parameters["gross_mass"]),
+            "parameters": {k: float(v) for k, v in c.parameters.items() if not k.startswith(_AUX)},
+            "features": features(c),
+            "reintegration": [
+                {"phase": ph.name, "position_defect_m": r.position_defect, "path_length_m": r.range,
+                 "relative_defect": r.relative_defect}
+                for ph, r in zip(c.phases, run.converged_reintegration, strict=False)
+            ],
+        }  # fmt: skip
     s["reintegration"] = [
         {
             "phase": ph.name,
@@ -111,6 +128,13 @@ def codesign(case, args: argparse.Namespace) -> int:
         for r in s["reintegration"]:
             print(f"  re-integration {r['phase']}: {r['position_defect_m']:.4g} m off, "
                   f"{100 * r['relative_defect']:.3g} % of the path")  # fmt: skip
+        c = s.get("converged_step")
+        if c is not None:
+            print(f"  last converged step, {c['step']}: gross mass {c['gross_mass_kg']:.0f} kg, "
+                  f"l_f {c['parameters']['length']:.2f} m")  # fmt: skip
+            for r in c["reintegration"]:
+                print(f"    re-integration {r['phase']}: {r['position_defect_m']:.4g} m off, "
+                      f"{100 * r['relative_defect']:.3g} % of the path")  # fmt: skip
     for r in s["reintegration"]:
         if not r["within_tolerance"]:
             pct = 100 * r["relative_defect"]
@@ -130,6 +154,12 @@ def _flat(s: dict) -> dict:
     }
     # the page's re-integration table is one mapping: a row per phase and figure
     rei = {f"{r['phase']} {k}": v for r in s.get("reintegration", []) for k, v in r.items() if k != "phase"}
+    c = s.get("converged_step")
+    if c is not None:  # the design of the last step that converged, beside the failed step's violations
+        tag = f"last converged step ({c['step']})"
+        out["parameters"] |= {f"{tag} {k}": round(v, 4) for k, v in c["parameters"].items()}
+        for r in c["reintegration"]:
+            rei |= {f"{tag} {r['phase']} {k}": v for k, v in r.items() if k != "phase"}
     if rei:
         out["reintegration"] = rei
     else:

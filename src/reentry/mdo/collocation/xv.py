@@ -52,7 +52,13 @@ from reentry.mass import hasa
 from reentry.mass.hypersonic import LH2_DENSITY, TANK_UNIT_MASS_001
 from reentry.mdo.collocation.models import SmoothAtmosphere
 from reentry.mdo.collocation.problem import Constraint, Guess, Linkage, Objective, Parameter, Phase, Problem
-from reentry.mdo.collocation.xv_guess import TABLE3_TWO_ENGINE, clustered_mesh, initial_guess, parameters
+from reentry.mdo.collocation.xv_guess import (
+    START,
+    TABLE3_TWO_ENGINE,
+    clustered_mesh,
+    initial_guess,
+    parameters,
+)
 from reentry.mdo.collocation.xv_surfaces import (
     GEOMETRY_OUTPUTS,
     SAMPLE_LOWER,
@@ -95,6 +101,7 @@ __all__ = [
     "XVStudy",
     "derived",
     "engine_mass",
+    "expanded",
     "fit_surfaces",
     "geometry_of",
     "geometry_samples",
@@ -106,6 +113,7 @@ __all__ = [
     "sample_surfaces",
     "save_surfaces",
     "shape_of",
+    "solve_steps",
     "solve_xv",
     "takeoff",
     "xv_ode",
@@ -117,6 +125,8 @@ DEG = math.pi / 180.0
 ENGINE_MASS_PER_AREA = 3290.0
 ENGINE_MASS_PER_ENGINE = 232.0
 ROLLING_FRICTION = 0.03
+#: the largest mesh (intervals per phase) whose NLP :func:`solve_xv` builds as one expanded SX graph
+EXPANDED_INTERVALS = 48
 TAKEOFF_ALPHA = 10.0 * DEG
 
 
@@ -158,6 +168,12 @@ class XVStudy:
     stability_mach: float = 1.2
     tps_unit_mass: float = hasa.HASA_TPS_UNIT_MASS
     fixed: Mapping = field(default_factory=dict)
+    acceleration_duration: tuple[float, float] = (60.0, 3000.0)
+    coarse_duration_max: float = 1200.0
+    """the acceleration phase's longest duration [s] on the coarse meshes of :func:`solve_xv`: there a
+    long phase's long intervals step over the transonic thrust deficit (at 16 intervals the optimum flew
+    2,747 s on a 0.19 m² intake and its re-integration missed by 53–60 %); on the study's mesh the bound
+    is ``acceleration_duration``'s again"""
 
     def __post_init__(self) -> None:
         if self.case not in (1, 2):
@@ -414,7 +430,7 @@ def xv_problem(
     rates = {"alpha": 2.0 * DEG, "bank": 10.0 * DEG, "elevon": 5.0 * DEG}
     ctl = ("alpha", "bank", "throttle", "elevon")
     acc = Phase(
-        "acceleration", STATE_NAMES, ctl, ode, (60.0, 3000.0), g1,
+        "acceleration", STATE_NAMES, ctl, ode, study.acceleration_duration, g1,
         initial={"radius": r0, "longitude": 0.0, "latitude": 0.0, "flight_path_angle": (0.0, 0.2),
                  "heading": study.heading},
         state_bounds=states, control_bounds={**controls, "bank": bank1},
@@ -429,7 +445,7 @@ def xv_problem(
         state_bounds=states, control_bounds={**controls, "bank": (-study.bank_max, study.bank_max)},
         rate_limits=rates, path=path, scales=scales, intervals=study.intervals[1],
         mesh=clustered_mesh(study.intervals[1], start=False),
-        initial_time=(60.0, 3000.0),
+        initial_time=(study.acceleration_duration[0], study.acceleration_duration[1]),
     )  # fmt: skip
     air = models.atmosphere
 
@@ -515,19 +531,31 @@ def solve_xv(
     options=None,
     guess: Mapping | None = None,
     coarse: int | None = None,
+    hold_first: bool = False,
 ):
     """001's problem solved in steps, each from the last one's optimum (states, controls, parameters):
 
-    1. the guessed airframe (001 Table 3's by default) held, without the tank, trim and stability
-       constraints, on a coarse mesh (``coarse`` intervals, default a third of the study's);
-    2. the whole design, on the coarse mesh;
-    3. with the tank constraint (from a design that minimum mass made small, the hull grows to hold the
-       propellant: started with the tank, IPOPT shrank the vehicle into a local infeasibility);
+    1. (``hold_first`` only) the guessed airframe (001 Table 3's by default) held, without the tank,
+       trim and stability constraints, on the coarse mesh. With this project's models Table 3's
+       airframe cannot take off within 2,000 m at the mass its mission needs (lift-off at α 10° needs
+       ~167 m/s against 001's 125 m/s: its subsonic L/q is 0.6 of 001's), so the step is off by default;
+    2. the whole design on the coarse mesh (``coarse`` intervals, default min(40, the study's)), the
+       acceleration no longer than ``coarse_duration_max``;
+    3. with the tank constraint, if the study asks for it (from a design that minimum mass made small,
+       the hull grows to hold the propellant: started with the tank, IPOPT shrank the vehicle into a
+       local infeasibility);
     4. with trim and stability as the study asks;
-    5. the whole problem on the study's mesh.
+    5. the whole problem on the study's mesh (the acceleration's duration free again).
 
-    Returns (the last result, [(step, success, iterations)]); a step that fails ends the sequence with
-    its result (``success`` False, its worst violations)."""
+    Steps with trim or stability, or over :data:`EXPANDED_INTERVALS` intervals, keep the per-node
+    dynamics as one mapped function (``SolverOptions.expand`` False): with the mass model, the trim
+    derivative and 103 surface coefficients in every node, the expanded SX Hessian took 10.8 GB at 40
+    intervals with trim and over 15 GB at 120 without (measured). The mapped form needs ~1.5 GB at 120
+    intervals but each iteration costs several times more.
+
+    ``guess``: the parameters to start from (default :data:`.xv_guess.START`). Returns (the last result,
+    [(step, success, iterations)], the last converged step's result or None); a step that fails ends the
+    sequence with its result (``success`` False, its worst violations)."""
     from dataclasses import replace
 
     from reentry.mdo.collocation.models import guess_from_solution
@@ -535,25 +563,43 @@ def solve_xv(
     from reentry.mdo.collocation.solve import solve
 
     opts = options or SolverOptions()
-    n = coarse or max(6, study.intervals[0] // 3)
-    loose = replace(study, intervals=(n, n), trim=False, stability=False, tank=False)
-    tank = replace(loose, tank=study.tank)
-    steps = [
-        ("held airframe", loose, True),
-        ("design", loose, False),
-        ("design, tank", tank, False),
-        ("design, tank, trimmed", replace(tank, trim=study.trim, stability=study.stability), False),
-        ("design, full mesh", study, False),
-    ]
-    params, phases, log, result = dict(guess or {}), None, [], None
-    for name, st, held in steps:
+    params, phases, log, result = dict(START if guess is None else guess), None, [], None
+    converged = None
+    for name, st, held in solve_steps(study, coarse, hold_first):
         design_names = {q.name for q in parameters(st)}
         problem = xv_problem(st, models, planet, {k: v for k, v in params.items() if k in design_names},
                              phases, fixed_vehicle=held)  # fmt: skip
-        result = solve(problem, opts)
+        result = solve(problem, replace(opts, expand=opts.expand and expanded(st)))
         log.append((name, result.success, result.iterations))
         if not result.success:
             break
+        converged = result
         params = dict(result.parameters)
         phases = tuple(guess_from_solution(ph) for ph in result.phases)
-    return result, log
+    return result, log, converged
+
+
+def expanded(study: XVStudy) -> bool:
+    """Whether :func:`solve_xv` builds this step's NLP as one expanded SX graph (see there)."""
+    return not (study.trim or study.stability) and max(study.intervals) <= EXPANDED_INTERVALS
+
+
+def solve_steps(study: XVStudy, coarse: int | None = None, hold_first: bool = False) -> list:
+    """:func:`solve_xv`'s steps: (name, the step's study, whether the airframe is held)."""
+    from dataclasses import replace
+
+    n = coarse or min(40, study.intervals[0])
+    short = (study.acceleration_duration[0], min(study.acceleration_duration[1], study.coarse_duration_max))
+    loose = replace(
+        study, intervals=(n, n), trim=False, stability=False, tank=False, acceleration_duration=short
+    )
+    tank = replace(loose, tank=study.tank)
+    steps = [("held airframe", loose, True)] if hold_first else []
+    steps.append(("design", loose, False))
+    if study.tank:
+        steps.append(("design, tank", tank, False))
+    if study.trim or study.stability:
+        steps.append(("design, trimmed", replace(tank, trim=study.trim, stability=study.stability), False))
+    if study.intervals != (n, n) or short != study.acceleration_duration:
+        steps.append(("design, full mesh", study, False))
+    return steps
