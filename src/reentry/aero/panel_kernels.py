@@ -540,9 +540,8 @@ def _gmres_rows(matvec, precond, r: FloatArray, tol: FloatArray, max_iterations:
 def _minimal_residual_start(d: FloatArray, b: FloatArray, guesses: FloatArray):
     """The combination of the candidate solutions ``guesses`` (g, k, n) (rows) that minimizes each
     column's residual ‖b − D x‖₂ (zero included): the solutions of nearby β scaled and mixed (the
-    nearest alone can be a worse start than zero). Returns x (k, n) and its residual b − D x from the
-    guesses' images under ``d`` (the float32 copy will do: it is the first inner solve's right-hand
-    side, the refinement recomputes it in double precision)."""
+    nearest alone can be a worse start than zero). Returns x (k, n) and its residual b − D x (from the
+    guesses' images: no further product)."""
     n_guess, k, n = guesses.shape
     images = _products(d, guesses.reshape(n_guess * k, n)).reshape(n_guess, k, n)
     x = np.zeros((k, n))
@@ -565,45 +564,39 @@ def solve_preconditioned(
     slivers: NDArray[np.bool_] | None = None,
 ) -> FloatArray | None:
     """D⁻¹ rhs by GMRES preconditioned with the single-precision LU ``lu`` of a nearby matrix (the same
-    panels on a body compressed by Göthert's rule to another β): 20–40 iterations of two O(P²) passes
-    instead of an O(P³) factorization. Mixed precision: the Krylov iterations run on D's float32 copy
-    (half the memory traffic) and are refined in double precision (iterative refinement, the residual
-    rhs − D x recomputed in float64 after each inner solve and solved again), all columns in lockstep;
-    ``slivers``: D's sliver rows, where they differ from ``lu``'s the preconditioner is corrected
-    (:class:`_Preconditioner`). Each column is accepted where ‖rhs − D x‖∞ ≤ 10 ``rtol`` ‖rhs‖∞ (it
-    stops at ``rtol``); otherwise it falls back to :func:`solve_dense` (with ``fallback`` off: returns
-    None). ``guess``: a starting solution (rhs's shape) or several (g, *rhs.shape), e.g. those of the
-    nearby βs: the start is their combination of least residual (:func:`_minimal_residual_start`)."""
+    panels on a body compressed by Göthert's rule to another β): 10–30 iterations of two O(P²) passes
+    instead of an O(P³) factorization. Mixed precision: the preconditioner in single precision, the
+    Krylov products with D in double, one pass to the tolerance (Krylov passes on a float32 copy of D,
+    refined in double, halve a product's traffic but restart the Krylov space: measured no faster on the
+    Starship and the XV, and a copy more in memory), all
+    columns in lockstep (:func:`_gmres_rows`); ``slivers``: D's sliver rows, where they differ from
+    ``lu``'s the preconditioner is corrected (:class:`_Preconditioner`). Each column stops where
+    ‖rhs − D x‖₂ ≤ ``rtol`` ‖rhs‖∞ (so ‖·‖∞ too) and is accepted where the recomputed residual has
+    ‖rhs − D x‖∞ ≤ 10 ``rtol`` ‖rhs‖∞; otherwise it falls back to :func:`solve_dense` (with ``fallback``
+    off: returns None). ``guess``: a starting solution (rhs's shape) or several (g, *rhs.shape), e.g.
+    those of the nearby βs: the start is their combination of least residual
+    (:func:`_minimal_residual_start`)."""
     b = _rows(rhs)
     scale = np.maximum(np.abs(b).max(axis=1), 1e-300)
-    single = d.astype(np.float32)
-    x, r = np.zeros_like(b), b.copy()  # r: the residual, exact (double precision) where ``exact``
-    exact = True
+    x, r = np.zeros_like(b), b.copy()
     if guess is not None:
         g = np.asarray(guess, dtype=np.float64)
         g = g[None] if g.ndim == 2 else g
-        x, r = _minimal_residual_start(single, b, np.ascontiguousarray(g.transpose(0, 2, 1)))
-        exact = False
+        x, r = _minimal_residual_start(d, b, np.ascontiguousarray(g.transpose(0, 2, 1)))
     precond = _Preconditioner(d, lu, slivers)
     used = 0
     while True:
-        if exact:
-            r = b - _products(d, x)
         err = np.abs(r).max(axis=1)
         open_ = np.nonzero(err > rtol * scale)[0]
         if not open_.size or used >= max_iterations:
-            if exact:
-                break
-            exact = True
-            continue
-        exact = True
-        # reduce each residual as far as needed (float32 products limit one pass to about 1e-6)
-        tol = np.maximum(1e-6, 0.1 * rtol * scale[open_] / err[open_])
+            break
+        tol = rtol * scale[open_] / np.linalg.norm(r[open_], axis=1)
         step, taken = _gmres_rows(
-            lambda v: _products(single, v), precond, r[open_], tol, min(60, max_iterations - used)
+            lambda v: _products(d, v), precond, r[open_], tol, min(100, max_iterations - used)
         )
         x[open_] += step
         used += taken
+        r = b - _products(d, x)  # the true residual (GMRES's estimate is of the rotated system)
     if np.any(err > 10.0 * rtol * scale):
         return solve_dense(d, rhs) if fallback else None
     return x.T.copy()

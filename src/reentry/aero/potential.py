@@ -23,11 +23,11 @@ quarter) per part, built directly in the reduced unknowns, so that the influence
 the factorization 1/4 (3/64) of the full system's, and the solution at zero sideslip is exactly
 symmetric (C_Y, C_l, C_n of round-off). Göthert's rule factorizes its first body only (single-precision
 LU, refined to the double-precision solution) and solves the others, the same panels compressed, by GMRES
-preconditioned with that factorization: mixed precision (Krylov passes on the matrix's float32 copy,
-refined in float64 to a residual of 1e-10), every freestream axis of a character in lockstep (one pass
-over the matrix per step), the preconditioner corrected by a low-rank update where the compressed body
-has other sliver rows, the start the least-residual mix of the solved bodies' doublets (see
-:mod:`reentry.aero.panel_kernels`); solved bodies are kept per process by mesh digest.
+preconditioned with that factorization: mixed precision (the preconditioner in single, the Krylov
+products in double precision, to a residual of 1e-10), every freestream axis of a character in lockstep
+(one pass over the matrix per step), the preconditioner corrected by a low-rank update where the
+compressed body has other sliver rows, the start the least-residual mix of the solved bodies' doublets
+(see :mod:`reentry.aero.panel_kernels`); solved bodies are kept per process by mesh digest.
 
 Panel integrals are exact for flat polygons (each panel is projected onto its mean plane): the doublet
 is the solid angle by Van Oosterom & Strackee (1983, *IEEE Trans. Biomed. Eng.* 30), the source the
