@@ -27,7 +27,16 @@ from numba import njit
 from scipy.integrate import DOP853
 
 from reentry.trajectory.events import crossed, stop_values
-from reentry.trajectory.kernels import air_data, borrowed, derivative, law_command, law_state, node_time
+from reentry.trajectory.kernels import (
+    air_data,
+    borrowed,
+    derivative_at,
+    law_command,
+    law_command_at,
+    law_state,
+    node_time,
+    state_trig,
+)
 
 #: a trial step is cut to end at the predicted crossing of a table node (:func:`.kernels.node_time`) when
 #: that falls within the step, beyond this fraction of it (a kink at a step's very start costs nothing)
@@ -49,8 +58,9 @@ def tableau() -> tuple:
 def stage(y, d, w, fac, out):
     """dy/dt with the law's command at the state, law state frozen; returns (α, σ)"""
     r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, d, fac)
-    alpha, bank = law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach)
-    derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, w, fac, out)
+    trig = state_trig(gam, psi, lat)
+    alpha, bank = law_command_at(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig)
+    derivative_at(y, r, v, m, rho, mach, alpha, bank, d, w, fac, trig, out)
     return alpha, bank
 
 
@@ -305,7 +315,8 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
         if t_new < t:
             return n_out, -1, calls
         h = t_new - t
-        g_new = _stops(y_new, d, fac, limits)
+        r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y_new, d, fac)
+        g_new = _stop_values(alt, v, mach, limits[0], limits[1], limits[2], limits[3])
         finished = t_new >= t_max
         if any_crossed(g_old, g_new) or finished or i_out * output_step < t_new:
             dense_coefficients(t, h, y, y_new, f_old, K, tab, d, w, fac, F, work, f)
@@ -323,7 +334,6 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
             return n_out, code, calls
         g_old = g_new
         # the law state advances once per accepted step, at its end
-        r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y_new, d, fac)
         law_command(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)
         w[0], w[1], w[2] = w[3], w[4], w[5]
         t = t_new

@@ -9,6 +9,12 @@ its lateral logic and capture latch), on the spherical rotating or planar equati
 - :func:`compiled_batch`: Monte Carlo, one RK4 trajectory per thread (``prange``); each trajectory
   depends only on its own samples, so a seed gives the same result whatever the thread count.
 
+The RK4 loop (:func:`_fly_loop`) runs on borrowed views of its arrays (:func:`.kernels.borrowed`: no
+atomic reference counting per kernel call), computes the state's sines and cosines once for the law and
+the first stage (:func:`.kernels.state_trig`) and takes a step's starting air data from the previous
+step's stop check: the same numbers as the plain loop, bit for bit (tests/trajectory/
+test_compiled_speedups.py).
+
 The atmosphere is tabulated (:func:`atmosphere_table`: ln ρ and a, linear on a uniform 5 m grid) and
 checked against the atmosphere itself at every interval's midpoint (:func:`table_error`); a table worse
 than :data:`TABLE_TOLERANCE` sends :func:`.simulate` to the reference path. US76: above 86 km the
@@ -39,10 +45,12 @@ from reentry.trajectory.kernels import (
     air_data,
     borrowed,
     derivative,
-    law_command,
+    derivative_at,
+    law_command_at,
     law_state,
     pack,
     side_coefficient,
+    state_trig,
     system_pack,
 )
 from reentry.trajectory.kernels import gravity as _gravity  # noqa: F401  (tests check the copy)
@@ -108,16 +116,19 @@ def _fly_loop(y, dt, t_max, out_step, d, limits, fac, heat_k, nose, record, bufs
     n_rec = ts.size
     y_new = bufs[5]
     k = (bufs[0], bufs[1], bufs[2], bufs[3], bufs[4])
-    g_old = _stops(y, d, fac, limits)
+    # the air data of the step's start: those of the last step's end, found for its stop check
+    at = air_data(y, d, fac)
+    g_old = _stop_values(at[7], at[3], at[9], limits[0], limits[1], limits[2], limits[3])
     peak_g, peak_q, peak_h = 0.0, 0.0, 0.0
     t, i_rec, code, last = 0.0, 0, 0, -1
     alpha, bank = 0.0, 0.0
     while t < t_max - 1e-12:
         h = min(dt, t_max - t)
-        r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y, d, fac)
-        alpha, bank = law_command(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)
+        r, lon, lat, v, gam, psi, m, alt, rho, mach = at
+        trig = state_trig(gam, psi, lat)
+        alpha, bank = law_command_at(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach, trig)
         w[0], w[1], w[2] = w[3], w[4], w[5]
-        lift, drag, side = derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, w, fac, k[0])
+        lift, drag, side = derivative_at(y, r, v, m, rho, mach, alpha, bank, d, w, fac, trig, k[0])
         if record:
             slot = math.floor(t / out_step + 1e-9)
             if slot > last and i_rec < n_rec - 1:
@@ -132,7 +143,8 @@ def _fly_loop(y, dt, t_max, out_step, d, limits, fac, heat_k, nose, record, bufs
             if nose > 0:
                 peak_h = max(peak_h, heat_k * math.sqrt(rho / nose) * v**3)
         _rk4_step(t, y, h, (d, w, fac, alpha, bank), k, y_new)
-        g_new = _stops(y_new, d, fac, limits)
+        at = air_data(y_new, d, fac)
+        g_new = _stop_values(at[7], at[3], at[9], limits[0], limits[1], limits[2], limits[3])
         for j in range(4):
             if _crossed(g_old[j], g_new[j]):
                 frac = _crossing_weight(g_old[j], g_new[j])

@@ -16,6 +16,10 @@ lift, drag) multipliers (Monte Carlo dispersions; 1 for a nominal flight). Parts
 (h0 [m], dh [m], ln ρ, a on a uniform altitude grid); the aerodynamics (Mach axis, α axis [rad],
 C_L, C_D tables, bilinear, clamped at the edges).
 
+The hot callers compute a state's sines and cosines once (:func:`state_trig`) and pass them to the law
+(:func:`law_command_at`) and the equations (:func:`derivative_at`, with :func:`unpowered_eom`, the
+compiled path's thrust-free form of :func:`spherical_eom`): the same numbers as the plain forms.
+
 The compiled functions use numba's numpy error model: a division by zero gives inf or NaN, as the
 numpy reference path does, instead of a per-division check raising ZeroDivisionError.
 """
@@ -212,6 +216,46 @@ def gravity(r, lat, mu, rad, j2):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
+def gravity_at(r, sl, cl, mu, rad, j2):
+    """:func:`gravity` with sin λ, cos λ given (the same numbers)"""
+    g = mu / (r * r)
+    if j2 == 0.0:
+        return g, 0.0
+    k = j2 * (rad / r) ** 2
+    return g * (1.0 - 1.5 * k * (3.0 * sl * sl - 1.0)), -3.0 * g * k * sl * cl
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def state_trig(gam, psi, lat):
+    """(sin γ, cos γ, sin ψ, cos ψ, sin φ, cos φ) of a state, computed once for the law and the equations"""
+    return math.sin(gam), math.cos(gam), math.sin(psi), math.cos(psi), math.sin(lat), math.cos(lat)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def unpowered_eom(y, lift, drag, side, alpha, bank, g_r, g_n, omega, trig, out):
+    """:func:`spherical_eom` without thrust or mass flow, the state's sines and cosines given
+    (:func:`state_trig`): the same numbers without sin α, cos α (the thrust terms are zeros there, kept as
+    0·α so that a NaN or infinite α still makes the derivative NaN, as there)"""
+    r, v = y[0], y[3]
+    sg, cg, sp, cp, sl, cl = trig
+    sb, cb = math.sin(bank), math.cos(bank)
+    lift_t = lift + 0.0 * alpha
+    w2 = omega * omega
+    out[0] = v * sg
+    out[1] = v * cg * sp / (r * cl)
+    out[2] = v * cg * cp / r
+    dv = 0.0 * alpha - drag + (-g_r * sg + g_n * cg * cp)
+    out[3] = dv + w2 * r * cl * (sg * cl - cg * sl * cp)
+    vg = lift_t * cb - side * sb + (-g_r * cg - g_n * sg * cp) + v * v * cg / r + 2.0 * omega * v * cl * sp
+    vg = vg + w2 * r * cl * (cg * cl + sg * cp * sl)
+    out[4] = vg / v
+    vcp = lift_t * sb + side * cb - g_n * sp + v * v * cg * cg * sp * (sl / cl) / r
+    vcp = vcp - 2.0 * omega * v * cg * ((sg / cg) * cp * cl - sl) + w2 * r * sp * sl * cl
+    out[5] = vcp / (v * cg)
+    out[6] = -0.0
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def spherical_eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omega, out):
     """compiled copy of :func:`.eom.spherical_derivatives` (checked against it by a test), into out"""
     r, lat, v, gam, psi = y[0], y[2], y[3], y[4], y[5]
@@ -268,6 +312,13 @@ def derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, w, fac, out):
     """dy/dt of (α, σ) held at a state of known air data, into out; returns the (lift, drag, side)
     specific forces [m/s²] (:meth:`.system.FlightSystem.forces` for table or constant aerodynamics).
     Where the law has just looked up the same tables at this Mach number and α, its C_L, C_D are used."""
+    trig = state_trig(y[4], y[5], lat) if d[PLANAR] == 0.0 else (0.0, 1.0, 1.0, 0.0, 0.0, 1.0)
+    return derivative_at(y, r, v, m, rho, mach, alpha, bank, d, w, fac, trig, out)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def derivative_at(y, r, v, m, rho, mach, alpha, bank, d, w, fac, trig, out):
+    """:func:`derivative` with the state's :func:`state_trig` given"""
     qs_m = 0.5 * rho * v * v * d[S_REF] / m
     if d[SAME_AERO] != 0.0 and mach == w[W_MACH] and alpha == w[W_ALPHA]:
         cl, cd = w[W_CL], w[W_CD]
@@ -280,8 +331,8 @@ def derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, w, fac, out):
     if d[PLANAR] != 0.0:
         planar_eom(y, lift, drag, d[MU], d[RADIUS], out)
     else:
-        g_r, g_n = gravity(r, lat, d[MU], d[RADIUS], d[J2])
-        spherical_eom(y, lift, drag, side, 0.0, 0.0, alpha, bank, g_r, g_n, d[OMEGA], out)
+        g_r, g_n = gravity_at(r, trig[4], trig[5], d[MU], d[RADIUS], d[J2])
+        unpowered_eom(y, lift, drag, side, alpha, bank, g_r, g_n, d[OMEGA], trig, out)
     return lift, drag, side
 
 
@@ -356,6 +407,13 @@ def law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach):
     """(α, σ) of the law at a flight state, its law state w[0:3] frozen; the new law state goes into
     w[3:6]. Compiled copy of the laws' ``command`` (Schedule, ConstantAttitude, DragTracking with
     LateralLogic), checked against them by a test."""
+    trig = state_trig(gam, psi, lat)
+    return law_command_at(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def law_command_at(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig):
+    """:func:`law_command` with the state's :func:`state_trig` given (the same numbers)"""
     o = int(d[LAW_AT])
     var, n = d[o + L_VAR], int(d[o + L_NP])
     x = v if var == 0.0 else (mach if var == 1.0 else h)
@@ -364,11 +422,11 @@ def law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach):
     w[3], w[4], w[5] = w[0], w[1], w[2]
     if d[o + L_KIND] == SCHEDULE:
         return alpha0, bank0
-    return _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0)
+    return _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0):
+def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig):
     """003 §6(c) drag tracking (reentry.guidance.DragTracking.command), α_ref = alpha0"""
     g = o + L_GAINS
     k_d, k_h, k_a, scale_h = d[g], d[g + 1], d[g + 2], d[g + 3]
@@ -381,14 +439,14 @@ def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0):
     w[W_MACH], w[W_ALPHA], w[W_CL], w[W_CD] = mach, alpha0, cl, cd
     a_d = cd * (0.5 * rho * v * v) * s_ref / m
     a_ref, dln = interp_near(v, d, ref, ref + nr, nr, w, H_REF, ref + 2 * nr)
-    cos_lat = math.cos(lat)
+    sin_gam, sin_psi, sin_lat, cos_lat = trig[0], trig[2], trig[4], trig[5]
     # reentry.planet.glide_gravity
-    g_eff = mu / r**2 - v**2 / r - 2.0 * omega * v * cos_lat * math.sin(psi) - omega**2 * r * cos_lat**2
+    g_eff = mu / r**2 - v**2 / r - 2.0 * omega * v * cos_lat * sin_psi - omega**2 * r * cos_lat**2
     ld = cl / cd if cd > 0 else 0.0
     ldv_ref = g_eff / max(a_ref, 1e-9)
     vdot = -a_ref
     hdot_ref = -scale_h * (dln * vdot - 2.0 * vdot / v)
-    hdot = v * math.sin(gam)
+    hdot = v * sin_gam
     ldv_cmd = ldv_ref + k_d * (a_d - a_ref) - k_h * (hdot - hdot_ref)
     alpha = alpha0 + k_a * (a_d - a_ref)
     w[W_ALPHA] = alpha0 if alpha == alpha0 else math.nan  # the coefficients are those at α0
@@ -401,8 +459,8 @@ def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0):
         bank *= w[1]
     elif mode == LATERAL_DEADBAND:
         nv = o + L_NORMAL
-        c = math.cos(lat)
-        dot = c * math.cos(lon) * d[nv] + c * math.sin(lon) * d[nv + 1] + math.sin(lat) * d[nv + 2]
+        c = cos_lat
+        dot = c * math.cos(lon) * d[nv] + c * math.sin(lon) * d[nv + 1] + sin_lat * d[nv + 2]
         err = d[g + 12] * math.asin(min(max(dot, -1.0), 1.0)) - d[g + 9]
         band = d[g + 10] * v / d[g + 11]
         side = w[1]
