@@ -286,12 +286,15 @@ def row_monte_carlo(n: int) -> None:
 
 
 def main() -> None:
-    print("trajectory benchmarks (issue 14 rows 1-3)")
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    print(f"trajectory benchmarks (issue 14 rows 1-3); load average {load:.2f} on {os.cpu_count()} cores")
     row_entry("entry_003_guided.toml", 1.0)
     row_entry("entry_002_alpha50.toml", None)
     if "--skip-mc" not in sys.argv:
         n = int(sys.argv[sys.argv.index("--mc") + 1]) if "--mc" in sys.argv else 10_000
         row_monte_carlo(n)
+    if hasattr(os, "getloadavg"):
+        print(f"\nload average at the end {os.getloadavg()[0]:.2f}")
 
 
 if __name__ == "__main__":
