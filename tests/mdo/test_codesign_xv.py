@@ -9,7 +9,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from reentry.mdo.collocation import xv
+from reentry.mdo.collocation import xv, xv_solve
 from reentry.mdo.surrogates import latin_hypercube
 
 #: 001 Tables 3-4: (total intake area [m²], engines, PCTJ mass [kg])
@@ -207,7 +207,7 @@ def test_solve_steps_cap_the_acceleration_on_the_coarse_mesh_only():
     transonic thrust deficit in a long phase); the last step is the study itself, its duration free;
     trim and stability come after the free design; the held airframe only when asked."""
     study = xv.XVStudy(intervals=(80, 80))
-    steps = xv.solve_steps(study)
+    steps = xv_solve.solve_steps(study)
     names = [n for n, _, _ in steps]
     assert names == ["design", "design, tank", "design, trimmed", "design, full mesh"]
     for _, st, held in steps[:-1]:
@@ -216,23 +216,23 @@ def test_solve_steps_cap_the_acceleration_on_the_coarse_mesh_only():
     assert not steps[0][1].trim and not steps[0][1].tank and steps[1][1].tank
     assert steps[2][1].trim and steps[2][1].stability
     assert steps[-1][1] is study and steps[-1][1].acceleration_duration == (60.0, 3000.0)
-    held = xv.solve_steps(replace(study, trim=False, stability=False, tank=False), hold_first=True)
+    held = xv_solve.solve_steps(replace(study, trim=False, stability=False, tank=False), hold_first=True)
     expected = [("held airframe", True), ("design", False), ("design, full mesh", False)]
     assert [(n, h) for n, _, h in held] == expected
     # a study on the coarse mesh with its duration already within the cap has nothing left to refine
     small = replace(study, intervals=(40, 40), trim=False, stability=False, tank=False,
                     acceleration_duration=(60.0, 1000.0))  # fmt: skip
-    assert [n for n, _, _ in xv.solve_steps(small)] == ["design"]
+    assert [n for n, _, _ in xv_solve.solve_steps(small)] == ["design"]
 
 
 def test_trimmed_and_fine_steps_are_not_expanded():
     """The expanded SX Hessian of 001's NLP outgrew the machine's memory with trim at 40 intervals and
     without at 120 (measured: 10.8 GB, > 15 GB): those steps keep the mapped form."""
     study = xv.XVStudy(intervals=(40, 40), trim=False, stability=False)
-    assert xv.expanded(study)
-    assert not xv.expanded(replace(study, trim=True))
-    assert not xv.expanded(replace(study, stability=True))
-    assert not xv.expanded(replace(study, intervals=(xv.EXPANDED_INTERVALS + 1,) * 2))
+    assert xv_solve.expanded(study)
+    assert not xv_solve.expanded(replace(study, trim=True))
+    assert not xv_solve.expanded(replace(study, stability=True))
+    assert not xv_solve.expanded(replace(study, intervals=(xv_solve.EXPANDED_INTERVALS + 1,) * 2))
 
 
 def test_the_case_files_engine_station_puts_table_3s_cg_at_57_percent(models):

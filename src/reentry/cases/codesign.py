@@ -18,6 +18,7 @@ from reentry.config import CaseFile, CaseFileError
 from reentry.mdo.collocation import CollocationResult, SolverOptions, xv
 from reentry.mdo.collocation.models import SmoothAtmosphere
 from reentry.mdo.collocation.reintegrate import Reintegration, reintegrate
+from reentry.mdo.collocation.xv_solve import solve_xv
 from reentry.trajectory.dynamics import SphericalRotating
 
 
@@ -179,7 +180,7 @@ def run_codesign(
     print_level: int = 0,
     progress=None,
 ) -> CodesignRun:
-    """Solve the case's ``[codesign]`` problem in :func:`reentry.mdo.collocation.xv.solve_xv`'s steps
+    """Solve the case's ``[codesign]`` problem in :func:`reentry.mdo.collocation.xv_solve.solve_xv`'s steps
     (design, tank, trim and stability on a coarse mesh, then the case's mesh); the vehicle's mass rows by
     the NLP and by the numeric model on its mesh; both phases re-integrated when it converges, else the
     last converged step's (kept beside the failed step's violations)."""
@@ -193,7 +194,7 @@ def run_codesign(
     atmosphere = _atmosphere(case, base_dir, source)
     method = TRANSCRIPTIONS[transcription or "hs"]
     opts = SolverOptions(method, max_iterations=case.codesign.max_iterations, print_level=print_level)
-    result, steps, converged = xv.solve_xv(study, models, planet, opts)
+    result, steps, converged = solve_xv(study, models, planet, opts)
     p = dict(result.parameters)
     numeric = {k: float(v) for k, v in xv.masses(study, models, p, np)[0].items()}
     rei = _reintegrate(result, study, models, planet, atmosphere) if result.success else ()

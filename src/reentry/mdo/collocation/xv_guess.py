@@ -36,7 +36,7 @@ TABLE3_TWO_ENGINE = {
 }
 
 
-#: the starting point of :func:`reentry.mdo.collocation.xv.solve_xv`: Table 3's airframe with a larger
+#: the starting point of :func:`reentry.mdo.collocation.xv_solve.solve_xv`: Table 3's airframe with a larger
 #: intake and more propellant. With this project's PCTJ table and aerodynamics, Table 3's 0.393 m² has
 #: no excess thrust from Mach 1 to 1.6 in level flight at any altitude under 50 kPa (−0.02 to −0.09 of
 #: the weight; measured on the study's surfaces), and 482 kg does not reach Mach 5; from Table 3's own
