@@ -16,7 +16,10 @@ process each: imports (with numba's cache loads), influence rows (with the wake'
 factorizations, the first body's refined solves, the other bodies' GMRES (with its preconditioner setup),
 gradient operators, and the rest (mesh, coefficients, output), wall and CPU seconds.
 
-Run: python benchmarks/bench_potential.py [--vehicles-only | --solver-only | --split FILE ...]
+Part 3 with ``--beta B`` (degrees, a CLI list such as 0,2): ``reentry aero FILE --mach 0.5 --beta B``,
+e.g. the odd part built again after the progress bar's factorizations built the even part alone.
+
+Run: python benchmarks/bench_potential.py [--vehicles-only | --solver-only | --split FILE ... [--beta B]]
 """
 
 from __future__ import annotations
@@ -78,7 +81,10 @@ def solver_part() -> None:
     params = dict(case.vehicle.parameters)
     mesh = vehicle_mesh("glider", {**params, "panel_size_m": 0.13})
     PotentialSolver(vehicle_mesh("glider", {**params, "panel_size_m": 0.6}))  # compile the kernels
-    solver, build, build_cpu = _timed(lambda: PotentialSolver(mesh))
+    # both parts at construction, as the full system solves them (by default the odd part waits for a
+    # condition with sideslip: the even part alone below)
+    solver, build, build_cpu = _timed(lambda: PotentialSolver(mesh, sideslip=True))
+    _, even, even_cpu = _timed(lambda: PotentialSolver(mesh))
     _, full, full_cpu = _timed(lambda: PotentialSolver(mesh, PotentialOptions(symmetry=False)))
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     cond = FlightConditions.grid(0.3, np.radians(np.arange(0.0, 20.0, 1.0)), 0.0, np.nan)
@@ -109,6 +115,7 @@ def solver_part() -> None:
         f"influence + factorization + unit solves | < 20 s | {build:.2f} s ({build_cpu:.1f} CPU-s) | "
         f"full system {full:.2f} s ({full_cpu:.1f} CPU-s) | {full / build:.1f}x"
     )
+    print(f"  (the even part alone, no sideslip: {even:.2f} s ({even_cpu:.1f} CPU-s))")
     print(
         f"  (naive pure-Python influence loop, point doublets only: ~{naive_matrix:.0f} s scaled, "
         f"{naive_matrix / build:.0f}x)"
@@ -202,7 +209,7 @@ timed(m, "solve_dense", "first body's refined solves")
 timed(m, "solve_preconditioned", "other bodies' GMRES")
 timed(p, "_gradient_operator", "gradient operators")
 w, c = time.perf_counter(), time.process_time()
-main(["aero", sys.argv[1], "--mach", "0.5", "--json"])
+main(["aero", sys.argv[1], "--mach", "0.5", "--json", *sys.argv[2:]])
 total = [time.perf_counter() - w, time.process_time() - c]
 phases["rest (mesh, coefficients, output)"] = [t - sum(v[i] for n, v in phases.items() if n != "imports")
                                               for i, t in enumerate(total)]
@@ -213,17 +220,22 @@ print(f"  total | {total[0] + phases['imports'][0]:.2f} s | {total[1] + phases['
 """
 
 
-def split_part(paths: list[str]) -> None:
-    """Part 3: the wall and CPU split of ``reentry aero PATH --mach 0.5`` by phase, a fresh process each."""
+def split_part(paths: list[str], extra: list[str] = ()) -> None:
+    """Part 3: the wall and CPU split of ``reentry aero PATH --mach 0.5`` (plus the options ``extra``) by
+    phase, a fresh process each."""
     for path in paths:
-        run = subprocess.run([sys.executable, "-c", _SPLIT_CHILD, path], capture_output=True, text=True)
-        print(f"{path}: phase | wall | CPU")
+        run = subprocess.run(
+            [sys.executable, "-c", _SPLIT_CHILD, path, *extra], capture_output=True, text=True
+        )
+        print(f"{path} {' '.join(extra)}: phase | wall | CPU")
         print("\n".join(line for line in run.stderr.splitlines() if line.startswith("  ")), flush=True)
 
 
 if __name__ == "__main__":
     if "--split" in sys.argv:
-        split_part(sys.argv[sys.argv.index("--split") + 1 :])
+        args = sys.argv[sys.argv.index("--split") + 1 :]
+        extra = args[args.index("--beta") :][:2] if "--beta" in args else []
+        split_part([a for a in args if a not in extra], extra)
         sys.exit(0)
     if "--vehicles-only" not in sys.argv:
         solver_part()

@@ -125,3 +125,105 @@ def test_gothert_coefficients_match_double_precision_solves(monkeypatch):
         strict=True,
     ):
         assert np.all(np.abs(f - s) <= 1e-6 * np.abs(s) + 1e-10)
+
+
+# ------------------------------------------------------------------- the odd part solved on first use
+
+ZERO_SIDESLIP = FlightConditions.grid([0.3, 0.6], np.radians([0.0, 8.0]), 0.0, np.nan)
+SIDESLIP = FlightConditions.grid([0.3, 0.6], np.radians([0.0, 8.0]), np.radians([0.0, 4.0]), np.nan)
+
+
+def _counting(monkeypatch):
+    """Record the shape of every matrix the mirror solve factorizes and every GMRES system."""
+    from reentry.aero import mirror
+
+    lus, gmres = [], []
+    lu, pre = mirror.lu_single, mirror.solve_preconditioned
+
+    def counted_lu(a, *args, **kwargs):
+        lus.append(a.shape)
+        return lu(a, *args, **kwargs)
+
+    def counted_gmres(a, *args, **kwargs):
+        gmres.append(a.shape)
+        return pre(a, *args, **kwargs)
+
+    monkeypatch.setattr(mirror, "lu_single", counted_lu)
+    monkeypatch.setattr(mirror, "solve_preconditioned", counted_gmres)
+    return lus, gmres
+
+
+def _sums(model, conditions, mesh):
+    return model.coefficients_sums(conditions, mesh.reference, "trefftz", ("base",))
+
+
+def test_zero_sideslip_never_factorizes_the_odd_part(monkeypatch):
+    """At β = 0 Göthert's rule factorizes the even part of its first body only and solves the even parts
+    of the three others by GMRES; sideslip then adds the odd part's one LU and three GMRES solves."""
+    mesh = build_family("glider", {"panel_size_m": 0.4})
+    options = PotentialOptions(compressibility="gothert", base_tags=("base",))
+    potential.clear_solver_cache()
+    lus, gmres = _counting(monkeypatch)
+    model = potential.GothertModel(mesh, options)
+    _sums(model, ZERO_SIDESLIP, mesh)
+    even = model.solver(1.0)._characters[0][1]
+    assert even == [0, 2] and len(lus) == 1 and len(gmres) == 3
+    assert all(model.solver(b)._pending == [1] for b in model.nodes)
+    model.surface_cp(0.5, 0.1, 0.0)  # no sideslip: still nothing of the odd part
+    assert len(lus) == 1 and len(gmres) == 3
+    _sums(model, SIDESLIP, mesh)
+    assert len(lus) == 2 and len(gmres) == 6  # the odd part's
+    assert all(not model.solver(b)._pending for b in model.nodes)
+    plain = potential.PotentialSolver(mesh, PotentialOptions())  # one solver: the same
+    assert len(lus) == 3 and plain._pending == [1]
+    plain.solve(np.array([[np.cos(0.1), 0.0, np.sin(0.1)]]))
+    assert len(lus) == 3
+    plain.solve(np.array([[np.cos(0.1), np.sin(0.1), 0.0]]))
+    assert len(lus) == 4 and not plain._pending
+    potential.clear_solver_cache()
+
+
+def _close(a, b, rtol=1e-12):
+    return np.abs(a - b).max() <= rtol * np.abs(b).max()
+
+
+def test_sideslip_asked_later_gives_the_solve_with_both_parts_at_once():
+    """Every order of requests (β = 0 first, sideslip first, the solvers built before any condition as
+    the progress bar's factorizations do, a cached body asked again) gives the coefficients of the
+    construction that solves both parts at once, to 1e-12: the odd part is built again with the same
+    preconditioner and start. On the coarse XV, whose compressed bodies change their sliver rows."""
+    mesh = build_family("hypersonic_xv", {"panel_size_m": 0.5, "wing_resolution": 6})
+    options = PotentialOptions(compressibility="gothert", base_tags=("base",))
+    potential.clear_solver_cache()
+    reference = potential.GothertModel(mesh, options)
+    for beta in reference.nodes:
+        reference.solver(beta, sideslip=True)  # both parts at construction
+    full = _sums(reference, SIDESLIP, mesh)
+    full_zero = _sums(reference, ZERO_SIDESLIP, mesh)
+    potential.clear_solver_cache()
+    later = potential.GothertModel(mesh, options)
+    zero = _sums(later, ZERO_SIDESLIP, mesh)
+    assert all(later.solver(b)._pending for b in later.nodes)
+    assert _close(zero, full_zero) and _close(_sums(later, SIDESLIP, mesh), full)
+    potential.clear_solver_cache()
+    first = potential.GothertModel(mesh, options)
+    assert _close(_sums(first, SIDESLIP, mesh), full) and _close(_sums(first, ZERO_SIDESLIP, mesh), full_zero)
+    potential.clear_solver_cache()
+    built = potential.GothertModel(mesh, options)
+    for beta in built.nodes:
+        built.solver(beta)  # before the conditions are known
+    again = potential.GothertModel(mesh, options)  # another model of the same mesh: the cached bodies
+    assert _close(_sums(again, SIDESLIP, mesh), full) and _close(_sums(built, ZERO_SIDESLIP, mesh), full_zero)
+    assert np.any(np.abs(full[:, 1]) > 1e-3 * np.abs(full).max())  # sideslip's side force is there
+    potential.clear_solver_cache()
+
+
+def test_unit_doublets_of_a_solver_are_complete():
+    """Reading a solver's unit doublets solves its odd part: the same as a solver built with it."""
+    mesh = build_family("glider", {"panel_size_m": 0.5})
+    lazy = potential.PotentialSolver(mesh)
+    both = potential.PotentialSolver(mesh, sideslip=True)
+    assert lazy._pending == [1] and not both._pending
+    assert np.abs(lazy._doublets[:, 1]).max() == 0.0
+    assert _close(lazy.unit_doublets, both.unit_doublets) and not lazy._pending
+    assert np.abs(both.unit_doublets[:, 1]).max() > 0.0

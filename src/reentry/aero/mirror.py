@@ -102,6 +102,8 @@ def _solve_symmetric(
     preconditioners: dict | None = None,
     guess: FloatArray | None = None,
     slivers: NDArray[np.bool_] | None = None,
+    which: list[int] | None = None,
+    out: FloatArray | None = None,
 ) -> tuple[FloatArray, dict]:
     """Doublets (P, 3) of the three unit freestream directions from the mirror-reduced collocation
     equations of one panel per mirror orbit, ``d`` (n_char, R, R) and ``rhs`` (R, 3), and the
@@ -118,16 +120,20 @@ def _solve_symmetric(
     systems on another body (another Göthert β), used to precondition GMRES instead of factorizing, from
     the doublets ``guess`` (P, 3), or the best combination of several (g, P, 3), where given;
     ``slivers``: which of the representatives' equations are sliver rows (R,), kept with the factors so
-    that a body whose slivers differ corrects its preconditioner (:func:`solve_preconditioned`)."""
+    that a body whose slivers differ corrects its preconditioner (:func:`solve_preconditioned`).
+    ``which``: the characters to solve, by index (default: all), ``d`` then holding their matrices in
+    that order; ``out``: the doublets (P, 3) to fill in (default: zeros), the other axes' columns left
+    as they are (each character's solution depends on its own matrix, factors and guess columns only)."""
     preconditioners = preconditioners or {}
     column, signs, characters, keeps = _reduction(group, reps)
-    out = np.zeros((group.images.shape[1], 3))
+    out = np.zeros((group.images.shape[1], 3)) if out is None else out
     factors = {}
-    for c, (chi_key, ks) in enumerate(characters):
+    which = list(range(len(characters))) if which is None else list(which)
+    for at, c in enumerate(which):
+        chi_key, ks = characters[c]
         keep = keeps[c]
-        a = d[c] if keep.all() else d[c][np.ix_(keep, keep)]
+        a, rows = _character_matrix(d[at], keep, slivers)
         b = np.ascontiguousarray(rhs[np.ix_(keep, ks)])
-        rows = None if slivers is None else np.asarray(slivers, bool)[keep]
         pre = preconditioners.get(chi_key)
         x = None
         if pre is not None and pre.shape == a.shape:
@@ -143,6 +149,23 @@ def _solve_symmetric(
         panels = np.nonzero(keep[column])[0]
         out[np.ix_(panels, ks)] = signs[c, panels, None] * x[kept[column[panels]]]
     return out, factors
+
+
+def _character_matrix(
+    d: FloatArray, keep: NDArray[np.bool_], slivers: NDArray[np.bool_] | None
+) -> tuple[FloatArray, NDArray[np.bool_] | None]:
+    """One character's reduced matrix (the orbits it keeps) and its sliver rows, from its matrix over
+    every orbit (R, R) and the representatives' sliver flags (R,)."""
+    a = d if keep.all() else d[np.ix_(keep, keep)]
+    return a, None if slivers is None else np.asarray(slivers, bool)[keep]
+
+
+def _sideslip_characters(group: MirrorGroup) -> list[int]:
+    """The characters (indices, as :func:`_reduction` orders them) that only the freestream's y axis
+    excites: the odd part about y = 0, which a flow without sideslip (V∞ in the x-z plane) leaves
+    unexcited; none where y shares its character with x or z (no mirror about y = 0)."""
+    _, _, characters, _ = _reduction(group, _representatives(group))
+    return [c for c, (_, ks) in enumerate(characters) if ks == [1]]
 
 
 def _symmetrized_gradient(gradient: sp.csr_matrix, group: MirrorGroup) -> sp.csr_matrix:

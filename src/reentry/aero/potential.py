@@ -21,13 +21,16 @@ Mirror symmetry: a mesh that is its own mirror image about y = 0 (and z = 0), as
 is, is solved by the even and odd parts of the flow: one dense system of the panels of one side (a
 quarter) per part, built directly in the reduced unknowns, so that the influence rows cost 1/2 (1/4) and
 the factorization 1/4 (3/64) of the full system's, and the solution at zero sideslip is exactly
-symmetric (C_Y, C_l, C_n of round-off). Göthert's rule factorizes its first body only (single-precision
-LU, refined to the double-precision solution) and solves the others, the same panels compressed, by GMRES
-preconditioned with that factorization: mixed precision (the preconditioner in single, the Krylov
-products in double precision, to a residual of 1e-10), every freestream axis of a character in lockstep
-(one pass over the matrix per step), the preconditioner corrected by a low-rank update where the
-compressed body has other sliver rows, the start the least-residual mix of the solved bodies' doublets
-(see :mod:`reentry.aero.panel_kernels`); solved bodies are kept per process by mesh digest.
+symmetric (C_Y, C_l, C_n of round-off). The odd part about y = 0 is excited by sideslip alone: it is
+built and solved on first use (:class:`PotentialSolver`), so that a run without sideslip pays for the
+even part only (one of the two LUs, half the GMRES solves). Göthert's rule factorizes its first body
+only (single-precision LU, refined to the double-precision solution) and solves the others, the same
+panels compressed, by GMRES preconditioned with that factorization: mixed precision (the
+preconditioner in single, the Krylov products in double precision, to a residual of 1e-10), every
+freestream axis of a character in lockstep (one pass over the matrix per step), the preconditioner
+corrected by a low-rank update where the compressed body has other sliver rows, the start the
+least-residual mix of the solved bodies' doublets (see :mod:`reentry.aero.panel_kernels`); solved
+bodies are kept per process by mesh digest.
 
 Panel integrals are exact for flat polygons (each panel is projected onto its mean plane): the doublet
 is the solid angle by Van Oosterom & Strackee (1983, *IEEE Trans. Biomed. Eng.* 30), the source the
@@ -54,8 +57,10 @@ from numpy.typing import ArrayLike, NDArray
 from reentry.aero.coefficients import AeroCoefficients, FlightConditions, body_axes
 from reentry.aero.mirror import (
     MirrorGroup,
+    _character_matrix,
     _reduction,
     _representatives,
+    _sideslip_characters,
     _solve_symmetric,
     _symmetrized_gradient,
     mirror_group,
@@ -68,6 +73,7 @@ from reentry.aero.panel_kernels import (
     _reduced_influence,
     _sliver_rows,
     _slivers,
+    lu_single,
 )
 from reentry.aero.pressure import base_cp
 from reentry.aero.wake import TrailingEdges, _wake_panels, trailing_edges
@@ -162,6 +168,17 @@ def _collocation_system(
 
 
 @dataclass(frozen=True)
+class Relatives:
+    """Solved bodies of the same panels (Göthert's rule at other β) for a new solver: ``factored``,
+    those whose LU factors were kept when it was built, farthest first (for each character the nearest
+    one that factorized it preconditions GMRES); ``started``, every one, in the order solved (GMRES
+    starts from the least-residual combination of their doublets)."""
+
+    factored: tuple = ()
+    started: tuple = ()
+
+
+@dataclass(frozen=True)
 class PotentialSolution:
     """Incompressible solution for k freestream directions (unit V∞): doublets μ [m] per unit speed
     (P, k), surface velocity / V∞ (k, P, 3), C_p (k, P), wake strengths (n_te, k)."""
@@ -175,7 +192,7 @@ class PotentialSolution:
 
 class PotentialSolver:
     """Panel method for one closed mesh. Construction builds the influence matrices, factorizes the
-    doublet matrix and solves for the three unit freestream directions; :meth:`solve` for any α, β is
+    doublet matrix and solves for the unit freestream directions; :meth:`solve` for any α, β is
     then a (P, 3) product plus the surface gradient. A mesh of more than ``options.solve_panels`` panels
     is solved on a coarsened copy of about that many (:func:`reentry.geometry.remesh.coarsened`, same
     surface and tags): then ``mesh`` is that copy, ``source_mesh`` the mesh given, and
@@ -183,20 +200,30 @@ class PotentialSolver:
     matrices during construction (freed afterwards); ``collocation``: the flat panels' centroids (P, 3).
     ``mirrors``: the mesh's :func:`mirror_group` where the caller has it (e.g. for a body scaled in y and
     z, whose mirror images are those of the unscaled one); ``mirrors`` after construction: the group
-    used (the identity alone with ``options.symmetry`` off). ``preconditioners``: the ``factors`` of a
-    solver of the same panels on a nearby body (Göthert's rule at another β), which precondition GMRES
-    in place of new factorizations; ``keep_factors``: keep this solver's LU factors (``factors``, by
-    character of the mirror group) for that use; ``guess``: the unit doublets (P, 3) of that solver, or
-    of several (g, P, 3): GMRES starts from their least-residual combination."""
+    used (the identity alone with ``options.symmetry`` off). ``relatives``: solvers of the same panels
+    on nearby bodies (Göthert's rule at other β), as :class:`Relatives`: their LU factors precondition
+    GMRES in place of new factorizations, GMRES starts from the least-residual combination of their
+    unit doublets; ``keep_factors``: keep this solver's LU factors (``factors``, by character of the
+    mirror group) for that use, until :meth:`free_factors`.
+
+    The odd part about y = 0 (the character only the freestream's y axis excites, see
+    :func:`reentry.aero.mirror._sideslip_characters`) is solved on first use, when a direction with
+    sideslip reaches :meth:`solve` (or ``unit_doublets`` is read), unless ``sideslip`` asks for it at
+    construction: a run without sideslip builds, factorizes and solves the even part only (half the
+    influence gathers, one LU of two). Nothing of the odd part is kept meanwhile (its matrix would be
+    as large as the even one's: 0.58 GB per Starship body); it is built again on demand, the same
+    influence rows for its character alone, and solved with the same preconditioner and start as at
+    construction (``relatives`` as they were then), so that the doublets are those of a construction
+    with ``sideslip`` on, whichever part is asked for first."""
 
     def __init__(
         self,
         mesh: Mesh,
         options: PotentialOptions | None = None,
         mirrors: MirrorGroup | None = None,
-        preconditioners: dict | None = None,
+        relatives: Relatives | None = None,
         keep_factors: bool = False,
-        guess: FloatArray | None = None,
+        sideslip: bool = False,
     ) -> None:
         self.options = options or PotentialOptions()
         if np.any(mesh.areas <= 0.0):
@@ -210,30 +237,116 @@ class PotentialSolver:
         elif mirrors is None or mesh is not self.source_mesh:
             mirrors = mirror_group(mesh, self.options)
         self.mirrors = mirrors
-        corners, _, _, cen = flat = _flat_panels(mesh)
+        corners, _, _, cen = _flat_panels(mesh)
         # the collocation equations of one panel of each mirror orbit (all panels without symmetry)
-        reps = _representatives(self.mirrors)
-        _check_size(reps.size, mesh)
-        column, signs, _, _ = _reduction(self.mirrors, reps)
-        d, rhs = _collocation_system(mesh, self.edges, flat, self.options, reps, column, signs)
+        self._reps = _representatives(self.mirrors)
+        _check_size(self._reps.size, mesh)
+        _, _, self._characters, _ = _reduction(self.mirrors, self._reps)
         # sliver panels (e.g. from mesh unions) make ill-posed collocation equations: theirs are replaced
         # by μ_i = the area-weighted mean of the μ of their sound vertex neighbours
-        slivers = _slivers(mesh, corners, self.options.max_aspect_ratio)
-        self.slivers = int(slivers.sum())
-        if self.slivers:
-            _sliver_rows(mesh, slivers, d, rhs, reps, column, signs)
-        self.matrix_bytes = int(d.nbytes)
-        # σ = −N d is linear in the freestream direction d, so μ = D⁻¹ S N d: three solves (one per axis)
-        # give the doublets of every flight condition as a (P, 3) product
-        self.unit_doublets, factors = _solve_symmetric(
-            d, rhs, reps, self.mirrors, preconditioners, guess, slivers[reps]
-        )
-        del d
-        self.factors = factors if keep_factors else {}
+        self._sliver_mask = _slivers(mesh, corners, self.options.max_aspect_ratio)
+        self.slivers = int(self._sliver_mask.sum())
+        self.relatives = relatives or Relatives()
+        self._keeps = keep_factors
+        self.factors: dict = {}
+        self._factored: set = set()  # the characters solved by a factorization (not by GMRES)
+        self._doublets = np.zeros((mesh.n_panels, 3))
+        lazy = [] if sideslip else _sideslip_characters(self.mirrors)
+        self._pending = [c for c in lazy]  # characters not solved yet, by index
+        eager = [c for c in range(len(self._characters)) if c not in lazy]
+        self.matrix_bytes = self._solve_characters(eager, {})
         self.collocation = cen
         gradient = _gradient_operator(mesh, self.edges.upper, self.edges.lower, cen)
         self.gradient = _symmetrized_gradient(gradient, self.mirrors)
         self._source_map: NDArray[np.intp] | None = None
+
+    def _system(self, which: list[int]) -> tuple[FloatArray, FloatArray]:
+        """The reduced collocation matrices of the characters ``which`` (len, R, n_red), sliver rows
+        replaced, and the right-hand sides (R, 3): the same numbers for a character whichever others
+        are built with it (each row's integrals are the same; a character's gather its own)."""
+        mesh = self.mesh
+        column, signs, _, _ = _reduction(self.mirrors, self._reps)
+        signs = signs[which]
+        d, rhs = _collocation_system(
+            mesh, self.edges, _flat_panels(mesh), self.options, self._reps, column, signs
+        )
+        if self.slivers:
+            _sliver_rows(mesh, self._sliver_mask, d, rhs, self._reps, column, signs)
+        return d, rhs
+
+    def _solve_characters(self, which: list[int], memo: dict) -> int:
+        """Build and solve the characters ``which`` into the unit doublets, each preconditioned and
+        started from ``relatives`` as at construction (their parts of these characters solved first);
+        returns the dense matrices' bytes. ``memo``: factors of this completion by (solver, character),
+        for the other solvers of the same pass."""
+        if not which:
+            return 0
+        keys = [self._characters[c][0] for c in which]
+        for c in which:
+            for other in (*self.relatives.factored, *self.relatives.started):
+                other._complete([c], memo)
+        pre = {}
+        for other in self.relatives.factored:  # nearest last: its factors win
+            for c, key in zip(which, keys, strict=True):
+                if key in other._factored:
+                    pre[key] = other._factor(c, memo)
+        guess = None
+        if self.relatives.started:
+            guess = np.stack([other._doublets for other in self.relatives.started])
+        d, rhs = self._system(which)
+        _, factors = _solve_symmetric(
+            d, rhs, self._reps, self.mirrors, pre, guess, self._sliver_mask[self._reps], which, self._doublets
+        )
+        size = int(d.nbytes)
+        del d
+        self._factored.update(factors)
+        for key, lu in factors.items():
+            memo[(self, key)] = lu
+            if self._keeps:
+                self.factors[key] = lu
+        self._pending = [c for c in self._pending if c not in which]
+        if not self._pending:
+            self.relatives = Relatives()  # nothing left to solve from them (their factors are theirs)
+        return size
+
+    def _complete(self, which, memo: dict | None = None) -> None:
+        """Solve those of the characters ``which`` (indices) that are still pending."""
+        todo = [c for c in which if c in self._pending]
+        if todo:
+            self._solve_characters(todo, {} if memo is None else memo)
+
+    def _factor(self, c: int, memo: dict):
+        """This solver's LU factors of character ``c`` (which it solved by a factorization): kept, of
+        this completion, or factorized again from its matrix built again (the same factors)."""
+        key = self._characters[c][0]
+        lu = self.factors.get(key, memo.get((self, key)))
+        if lu is None:
+            d, _ = self._system([c])
+            keep = _reduction(self.mirrors, self._reps)[3][c]
+            a, rows = _character_matrix(d[0], keep, self._sliver_mask[self._reps])
+            lu = memo[(self, key)] = lu_single(a, rows)
+        return lu
+
+    def free_factors(self) -> None:
+        """Drop the kept LU factors (and keep none solved later)."""
+        self.factors = {}
+        self._keeps = False
+
+    def needs(self, directions: ArrayLike) -> list[int]:
+        """The pending characters (indices) that freestream directions (k, 3) excite."""
+        d = np.atleast_2d(np.asarray(directions, float))
+        excited = np.any(d != 0.0, axis=0)
+        return [c for c in self._pending if excited[self._characters[c][1]].any()]
+
+    def prepare(self, directions: ArrayLike, memo: dict | None = None) -> None:
+        """Solve the pending parts that ``directions`` (k, 3) excite (:meth:`solve` does it itself)."""
+        self._complete(self.needs(directions), memo)
+
+    @property
+    def unit_doublets(self) -> FloatArray:
+        """Doublets (P, 3) per unit freestream along x, y and z (every part solved)."""
+        self._complete(list(self._pending))
+        return self._doublets
 
     def on_source(self, values: ArrayLike) -> FloatArray:
         """Per-panel values (..., P) of the solved mesh on the panels of ``source_mesh`` (..., P_source):
@@ -248,8 +361,11 @@ class PotentialSolver:
     def solve(self, directions: ArrayLike) -> PotentialSolution:
         """Incompressible flow for unit freestream directions (k, 3) (geometry frame)."""
         d = np.atleast_2d(np.asarray(directions, float))
+        self.prepare(d)
         nrm = self.mesh.normals
-        mu = self.unit_doublets @ d.T  # (P, k), per unit speed
+        # (P, k), per unit speed; an axis no direction excites multiplies its column (zeros where that
+        # part is not solved) by zeros
+        mu = self._doublets @ d.T
         grad = (self.gradient @ mu).reshape(self.mesh.n_panels, 3, -1).transpose(2, 0, 1)  # (k, P, 3)
         vn = d @ nrm.T  # (k, P)
         vel = d[:, None, :] - vn[:, :, None] * nrm[None] + grad
@@ -384,7 +500,8 @@ def _lagrange_weights(x: FloatArray, nodes: FloatArray) -> FloatArray:
 
 
 #: solved bodies kept per process (each holds its doublets per unit freestream, (P, 3), and the sparse
-#: gradient operator: a few MB; the dense matrices are freed after the solve)
+#: gradient operator: a few MB; the dense matrices are freed after the solve, an odd part not yet solved
+#: is built again when asked for)
 SOLVER_CACHE_SIZE = 16
 _SOLVERS: OrderedDict[tuple, PotentialSolver] = OrderedDict()
 
@@ -445,9 +562,10 @@ class GothertModel:
     def mach_limit(self) -> float:
         return min(self.options.mach_limit, math.sqrt(1.0 - min(self.nodes) ** 2))
 
-    def solver(self, beta: float) -> PotentialSolver:
+    def solver(self, beta: float, sideslip: bool = False) -> PotentialSolver:
         """The solver of the body compressed to ``beta``: built once per mesh, options and β in this
-        process (:func:`cached_solvers`), so that another model of the same mesh reuses it."""
+        process (:func:`cached_solvers`), so that another model of the same mesh reuses it; ``sideslip``:
+        with its odd part solved at construction (else on first use, see :class:`PotentialSolver`)."""
         if beta not in self._solvers:
             key = (mesh_digest(self.mesh), self.options, float(beta))
             if key in _SOLVERS:
@@ -457,28 +575,41 @@ class GothertModel:
             # the first body is factorized; the others, the same panels compressed to another β, are
             # solved by GMRES preconditioned with its factors
             first = self.nodes[0]
-            pre: dict = {}
-            guess = None
+            relatives = None
             if beta != first:
-                self.solver(first)
+                self.solver(first, sideslip)
                 # by character, the factors of the nearest β that has them (the first body's, or one
-                # whose GMRES did not converge and was factorized)
-                for b in sorted(self._solvers, key=lambda b: -abs(b - beta)):
-                    pre.update(self._solvers[b].factors)
-                # GMRES starts from the least-residual combination of every solved body's doublets (the
-                # nearest β's alone, unscaled, can be a worse start than zero)
-                guess = np.stack([s.unit_doublets for s in self._solvers.values()])
+                # whose GMRES did not converge and was factorized); GMRES starts from the least-residual
+                # combination of every solved body's doublets (the nearest β's alone, unscaled, can be
+                # a worse start than zero)
+                nearest_last = sorted(self._solvers, key=lambda b: -abs(b - beta))
+                relatives = Relatives(
+                    tuple(self._solvers[b] for b in nearest_last if self._solvers[b]._keeps),
+                    tuple(self._solvers.values()),
+                )
             body = self.mesh if beta == 1.0 else self.mesh.scaled((1.0, beta, beta))
             self._solvers[beta] = PotentialSolver(
-                body, self.options, self.mirrors, pre or None, keep_factors=True, guess=guess
+                body, self.options, self.mirrors, relatives, keep_factors=True, sideslip=sideslip
             )
             if all(b in self._solvers for b in self.nodes):
                 for s in self._solvers.values():
-                    s.factors = {}  # every node solved: free the factors
+                    s.free_factors()  # every node solved: free the factors
             _SOLVERS[key] = self._solvers[beta]
             while len(_SOLVERS) > SOLVER_CACHE_SIZE:
                 _SOLVERS.popitem(last=False)
         return self._solvers[beta]
+
+    def _prepared(self, directions: FloatArray) -> list[PotentialSolver]:
+        """The nodes' solvers with the parts that unit directions (k, 3) excite solved, in one pass (the
+        odd parts' first factors serve the other bodies' GMRES without being factorized again)."""
+        sideslip = bool(np.any(directions[:, 1] != 0.0))
+        memo: dict = {}
+        solvers = []
+        for beta in self.nodes:
+            s = self.solver(beta, sideslip)
+            s.prepare(_compressed_directions(directions, beta), memo)
+            solvers.append(s)
+        return solvers
 
     def sums(
         self,
@@ -498,8 +629,7 @@ class GothertModel:
         basis = np.concatenate([na, np.cross(r, na)], axis=1)
         base = np.isin(self.mesh.tags, list(base_tags))
         out = np.empty((len(self.nodes), alpha.size, 6))
-        for k, beta in enumerate(self.nodes):
-            solver = self.solver(beta)
+        for k, (beta, solver) in enumerate(zip(self.nodes, self._prepared(d), strict=True)):
             sol = solver.solve(_compressed_directions(d, beta))
             cp = sol.cp / beta**2
             cp[:, base] = 0.0
@@ -520,8 +650,8 @@ class GothertModel:
         b = math.sqrt(1.0 - mach**2)
         weights = _lagrange_weights(np.array([b]), np.asarray(self.nodes))[0]
         total = np.zeros(self.mesh.n_panels)
-        for w, beta in zip(weights, self.nodes, strict=True):
-            total += w * beta * self.solver(beta).solve(_compressed_directions(d, beta)).cp[0] / beta**2
+        for w, beta, solver in zip(weights, self.nodes, self._prepared(d), strict=True):
+            total += w * beta * solver.solve(_compressed_directions(d, beta)).cp[0] / beta**2
         return self._mapped(total / b)
 
     def _mapped(self, values: FloatArray) -> FloatArray:
