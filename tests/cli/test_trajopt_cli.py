@@ -141,7 +141,8 @@ def test_codesign_models_load_the_surfaces_file_and_need_no_entry_state(tmp_path
                    "engine_station": 0.3}  # fmt: skip
     (tmp_path / "s.json").write_text(json.dumps(data))
     text = XV.read_text()
-    keep = [ln for ln in text.splitlines() if not ln.startswith(("surface_samples", "surfaces_file"))]
+    drop = ("surface_samples", "surfaces_file", "engine_station")
+    keep = [ln for ln in text.splitlines() if not ln.startswith(drop)]
     extra = '[codesign]\nsurface_samples = 10\nsurface_seed = 5\nsurfaces_file = "s.json"'
     extra += "\nengine_station = 0.3"
     (tmp_path / "xv.toml").write_text("\n".join(keep).replace("[codesign]", extra) + "\n")

@@ -38,16 +38,6 @@ class TrajoptSpec(_Model):
     max_load_factor_g: float | None = Field(None, gt=0.0, le=1e3, description="default: [thermal]'s")
     max_dynamic_pressure_Pa: float | None = Field(None, gt=0.0, le=1e8)
     max_iterations: int = Field(3000, ge=1, le=1_000_000)
-    engine_station: float = Field(
-        0.42,
-        ge=0.2,
-        le=0.5,
-        description=(
-            "engine boxes' front x / l_f (the family's parameter, in the sampled vehicles and the mass "
-            "model): 0.42 puts 001 Table 3's two-engine vehicle's c.g. at 57 % of l_f, where 001 SIII "
-            "gives it; the family's default 0.3 puts it at 50.5 %, untrimmable by a 10 deg elevon"
-        ),
-    )
     stagnation_limit: Literal["corridor", "radiative_equilibrium"] = Field(
         "corridor",
         description="the stagnation temperature limit as the case's corridor places it (the boundary its "
