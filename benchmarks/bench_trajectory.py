@@ -174,31 +174,6 @@ def _stop_event(plain: PlainFlight, limits):
     return ev
 
 
-def step_profile(y0, d, limits, t_max, rtol, atol, tab) -> tuple[int, int]:
-    """(accepted, rejected) steps of the compiled DOP853 flight: its step loop driven from Python"""
-    n, fac = y0.size, (1.0, 1.0, 1.0)
-    w = kn.law_state(d)
-    big, work, y, y_new, f = np.empty((16, n)), np.empty(n), y0.copy(), np.empty(n), np.empty(n)
-    adaptive.stage(y, d, w, fac, f)
-    big[0] = f
-    h = adaptive.initial_step(y, f, t_max, d, w, fac, rtol, atol, work)
-    t, acc, rej = 0.0, 0, 0
-    g_old = adaptive._stops(y, d, fac, limits)
-    while t < t_max:
-        t_new, h, c = adaptive._accepted_step(t, y, h, t_max, big, tab, d, w, fac, rtol, atol, y_new, work, f)
-        acc, rej = acc + 1, rej + c // 12 - 1
-        g_new = adaptive._stops(y_new, d, fac, limits)
-        if t_new < t or adaptive.any_crossed(g_old, g_new):
-            break
-        r, lon, lat, v, gam, psi, m, alt, rho, mach = kn.air_data(y_new, d, fac)
-        kn.command(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)  # the law state advances
-        w[0], w[1], w[2] = w[3], w[4], w[5]
-        t, g_old = t_new, g_new
-        y[:] = y_new
-        big[0] = big[12]
-    return acc, rej
-
-
 def row_entry(name: str, target_ms: float | None) -> None:
     case = load_case(CASES / name)
     _, _, fi = flight_setup(case, CASES, name)
@@ -235,7 +210,7 @@ def row_entry(name: str, target_ms: float | None) -> None:
     print(f"  baseline solve_ivp   {t_base * 1e3:8.2f} ms  ({base.nfev} RHS calls, math RHS)")
     print(f"  ratio baseline/kernel {t_base / t_kernel:7.1f}x, baseline/simulate() {t_base / t_sim:7.1f}x")
     print(f"  final states agree to {agree:.1e} (relative)")
-    acc, rej = step_profile(y0, d, limits, fi.stop.time_max, o.rtol, o.atol, tab)
+    acc, rej, _ = adaptive.step_profile(y0, d, limits, fi.stop.time_max, o.rtol, o.atol)
     print(
         f"  profile: {acc} accepted + {rej} rejected steps x 12 stages; {t_kernel / run[4] * 1e9:.0f} ns"
         " per RHS call (air data, law with its tables, forces, equations)"

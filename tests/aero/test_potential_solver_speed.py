@@ -227,3 +227,35 @@ def test_unit_doublets_of_a_solver_are_complete():
     assert np.abs(lazy._doublets[:, 1]).max() == 0.0
     assert _close(lazy.unit_doublets, both.unit_doublets) and not lazy._pending
     assert np.abs(both.unit_doublets[:, 1]).max() > 0.0
+
+
+def test_the_progress_path_builds_both_parts_when_sideslip_is_asked(monkeypatch):
+    """``cases.progress.panel_coefficients`` factorizes the Göthert bodies before the coefficients: with
+    sideslip among the conditions it builds both mirror parts at once (the odd part built later would be
+    rebuilt from its influence rows), without sideslip the even part only; the coefficients are the same
+    as the model's own either way."""
+    from reentry.aero.options import RegimeOptions
+    from reentry.aero.regimes import MultiRegimeModel
+    from reentry.cases.progress import panel_coefficients
+
+    mesh = build_family("glider", {"panel_size_m": 0.4})
+    options = RegimeOptions(potential=PotentialOptions(compressibility="gothert", base_tags=("base",)))
+    builds = []
+    rows = potential._reduced_influence
+
+    def counted_rows(*args, **kwargs):
+        builds.append(1)
+        return rows(*args, **kwargs)
+
+    monkeypatch.setattr(potential, "_reduced_influence", counted_rows)
+    for conditions, pending in ((ZERO_SIDESLIP, [1]), (SIDESLIP, [])):
+        potential.clear_solver_cache()
+        lus, _ = _counting(monkeypatch)
+        builds.clear()
+        model = MultiRegimeModel(mesh, options=options)
+        panel_coefficients(model, conditions)
+        assert all(model.solver.solver(b)._pending == pending for b in model.solver.nodes)
+        assert len(lus) == (1 if pending else 2)
+        # one influence build per Göthert body: the odd part was not rebuilt afterwards
+        assert len(builds) == len(model.solver.nodes)
+    potential.clear_solver_cache()

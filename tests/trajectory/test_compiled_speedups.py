@@ -155,40 +155,14 @@ def _guided_entry():
     return fi, y0, d, limits
 
 
-def _step_counts(y0, d, limits, t_max, rtol, atol):
-    """(accepted, rejected) steps and step ends of the compiled DOP853 flight, its step loop from Python"""
-    from reentry.trajectory import adaptive
-
-    tab, fac, n = _tableau(), (1.0, 1.0, 1.0), y0.size
-    w = kn.law_state(d)
-    big, work, y, y_new, f = np.empty((16, n)), np.empty(n), y0.copy(), np.empty(n), np.empty(n)
-    adaptive.stage(y, d, w, fac, f)
-    big[0] = f
-    h = adaptive.initial_step(y, f, t_max, d, w, fac, rtol, atol, work)
-    t, acc, rej, speeds = 0.0, 0, 0, []
-    g_old = adaptive._stops(y, d, fac, limits)
-    while t < t_max:
-        t_new, h, c = adaptive._accepted_step(t, y, h, t_max, big, tab, d, w, fac, rtol, atol, y_new, work, f)
-        acc, rej = acc + 1, rej + c // 12 - 1
-        g_new = adaptive._stops(y_new, d, fac, limits)
-        if t_new < t or adaptive.any_crossed(g_old, g_new):
-            break
-        r, lon, lat, v, gam, psi, m, alt, rho, mach = kn.air_data(y_new, d, fac)
-        kn.command(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)
-        w[0], w[1], w[2] = w[3], w[4], w[5]
-        t, g_old = t_new, g_new
-        y[:] = y_new
-        big[0] = big[12]
-        speeds.append(v)
-    return acc, rej, np.array(speeds)
-
-
 def test_guided_entry_steps_end_on_the_drag_reference_nodes():
     """003 guided entry at rtol 1e-9: before the node-limited steps 656 accepted + 583 rejected (430 of
     them across a node of the 120-node drag reference), 16,676 RHS calls; now ~620 + ~140"""
     fi, y0, d, limits = _guided_entry()
     o = fi.options
-    acc, rej, speeds = _step_counts(y0, d, limits, fi.stop.time_max, o.rtol, o.atol)
+    from reentry.trajectory.adaptive import step_profile
+
+    acc, rej, speeds = step_profile(y0, d, limits, fi.stop.time_max, o.rtol, o.atol)
     assert rej < 0.3 * acc
     lo = int(d[kn.LAW_AT])
     n, nr = int(d[lo + kn.L_NP]), int(d[lo + kn.L_NR])

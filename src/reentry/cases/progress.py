@@ -72,8 +72,11 @@ def panel_coefficients(
     if n:
         solver = model.solver  # one solver: its matrix is factorized as it is built
         if isinstance(solver, GothertModel):
+            # with sideslip asked for, both mirror parts at once (built later, the odd part would be
+            # rebuilt from its influence rows: about a third more time on the Starship)
+            sideslip = bool(np.any(np.asarray(conditions.beta, float) != 0.0))
             for beta in solver.nodes:
-                solver.solver(beta)
+                solver.solver(beta, sideslip)
                 if counter is not None:
                     counter.advance()
         elif counter is not None:

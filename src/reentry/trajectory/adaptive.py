@@ -353,3 +353,33 @@ def any_crossed(g_old, g_new):
         if _crossed(g_old[j], g_new[j]):
             return True
     return False
+
+
+def step_profile(y0, d, limits, t_max, rtol, atol) -> tuple[int, int, np.ndarray]:
+    """(accepted steps, rejected trials, speed [m/s] at every accepted step's end) of :func:`fly`'s flight,
+    its step loop driven from Python with the same compiled pieces (for benchmarks and tests that count
+    what the integrator does; :func:`fly` itself returns only the RHS calls)."""
+    from reentry.trajectory.kernels import command
+
+    tab, fac, n = tableau(), (1.0, 1.0, 1.0), y0.size
+    w = law_state(d)
+    big, work, y, y_new, f = np.empty((16, n)), np.empty(n), y0.copy(), np.empty(n), np.empty(n)
+    stage(y, d, w, fac, f)
+    big[0] = f
+    h = initial_step(y, f, t_max, d, w, fac, rtol, atol, work)
+    t, acc, rej, speeds = 0.0, 0, 0, []
+    g_old = _stops(y, d, fac, limits)
+    while t < t_max:
+        t_new, h, c = _accepted_step(t, y, h, t_max, big, tab, d, w, fac, rtol, atol, y_new, work, f)
+        acc, rej = acc + 1, rej + c // 12 - 1
+        g_new = _stops(y_new, d, fac, limits)
+        if t_new < t or any_crossed(g_old, g_new):
+            break
+        r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y_new, d, fac)
+        command(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)  # the law state advances
+        w[0], w[1], w[2] = w[3], w[4], w[5]
+        t, g_old = t_new, g_new
+        y[:] = y_new
+        big[0] = big[12]
+        speeds.append(v)
+    return acc, rej, np.array(speeds)
