@@ -33,12 +33,13 @@ import time
 
 import numpy as np
 
+import reentry.aero.gothert as gothert
 import reentry.aero.mirror as mirror
-import reentry.aero.potential as potential
 from reentry.aero import FlightConditions
+from reentry.aero.gothert import GothertModel
 from reentry.aero.options import PotentialOptions
 from reentry.aero.panel_kernels import _flat_panels
-from reentry.aero.potential import GothertModel, PotentialSolver, potential_coefficients
+from reentry.aero.potential import PotentialSolver, potential_coefficients
 from reentry.config import load_case
 from reentry.geometry import vehicle_mesh
 
@@ -67,13 +68,13 @@ def _previous_gothert(mesh, cond):
     saved = mirror.solve_preconditioned
     mirror.solve_preconditioned = lambda d, rhs, lu, **_: mirror.solve_dense(d, rhs)
     try:
-        potential.clear_solver_cache()
+        gothert.clear_solver_cache()
         return GothertModel(
             mesh, PotentialOptions(compressibility="gothert", symmetry=False)
         ).coefficients_sums(cond, mesh.reference)
     finally:
         mirror.solve_preconditioned = saved
-        potential.clear_solver_cache()
+        gothert.clear_solver_cache()
 
 
 def solver_part() -> None:
@@ -130,7 +131,7 @@ def solver_part() -> None:
         f"peak RSS {rss:.0f} MiB; kept: {solver.unit_doublets.nbytes / 2**20:.2f} MiB + gradient operator "
         f"{(solver.gradient.data.nbytes + solver.gradient.indices.nbytes) / 2**20:.1f} MiB"
     )
-    potential.clear_solver_cache()
+    gothert.clear_solver_cache()
     new, g_new, g_new_cpu = _timed(lambda: GothertModel(mesh).coefficients_sums(cond, mesh.reference))
     old, g_old, g_old_cpu = _timed(lambda: _previous_gothert(mesh, cond))
     print(

@@ -9,6 +9,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg
 
+import reentry.aero.dense_solve as dense
+import reentry.aero.gothert as gothert
 import reentry.aero.panel_kernels as kernels
 import reentry.aero.potential as potential
 from reentry.aero import FlightConditions
@@ -26,12 +28,12 @@ def _matrix(n: int, seed: int = 0) -> np.ndarray:
 def test_block_products_and_triangular_solves_match_numpy():
     a = _matrix(301)
     v = np.random.default_rng(1).standard_normal((3, 301))
-    assert np.allclose(kernels._products(a, v), v @ a.T, rtol=0.0, atol=1e-13)
-    assert np.allclose(kernels._products(a.astype(np.float32), v), v @ a.astype(np.float32).T.astype(float))
-    lu = kernels.lu_single(a)
+    assert np.allclose(dense._products(a, v), v @ a.T, rtol=0.0, atol=1e-13)
+    assert np.allclose(dense._products(a.astype(np.float32), v), v @ a.astype(np.float32).T.astype(float))
+    lu = dense.lu_single(a)
     exact = np.linalg.solve(a, v.T).T
     assert np.abs(lu.solve(v) - exact).max() < 1e-5 * np.abs(exact).max()  # single-precision factors
-    x = kernels.solve_dense(a, v.T)  # refined to the double-precision solution
+    x = dense.solve_dense(a, v.T)  # refined to the double-precision solution
     assert np.abs(x - exact.T).max() < 1e-12 * np.abs(exact).max()
     assert np.abs(a @ x - v.T).max() < 1e-13 * np.abs(v).max()
 
@@ -43,21 +45,21 @@ def test_corrected_preconditioner_inverts_the_matrix_with_the_replaced_rows():
     slivers_f[[3, 50]] = True
     slivers_a = slivers_f.copy()
     slivers_a[[3, 7, 120, 121]] = [False, True, True, True]  # one sliver row gone, three new
-    pre = kernels._Preconditioner(a, kernels.lu_single(factorized, slivers_f), slivers_a)
+    pre = dense._Preconditioner(a, dense.lu_single(factorized, slivers_f), slivers_a)
     assert sorted(pre.rows) == [3, 7, 120, 121]
     m = factorized.copy()
     m[pre.rows] = a[pre.rows]
     v = np.random.default_rng(4).standard_normal((2, 200))
     assert np.abs(pre(v) @ m.T - v).max() < 1e-4 * np.abs(v).max()
-    plain = kernels._Preconditioner(a, kernels.lu_single(factorized), None)  # no rows known: F⁻¹
+    plain = dense._Preconditioner(a, dense.lu_single(factorized), None)  # no rows known: F⁻¹
     assert plain.rows.size == 0
     assert np.abs(plain(v) @ factorized.T - v).max() < 1e-4 * np.abs(v).max()
     # GMRES with it reaches the double-precision solution, from one guess or the best mix of several
     b = np.random.default_rng(5).standard_normal((200, 2))
     exact = np.linalg.solve(a, b)
     for guess in (None, 0.9 * exact, np.stack([0.5 * exact, np.ones_like(exact)])):
-        x = kernels.solve_preconditioned(
-            a, b, kernels.lu_single(factorized, slivers_f), guess=guess, slivers=slivers_a, fallback=False
+        x = dense.solve_preconditioned(
+            a, b, dense.lu_single(factorized, slivers_f), guess=guess, slivers=slivers_a, fallback=False
         )
         assert x is not None and np.abs(a @ x - b).max() <= 1e-9 * np.abs(b).max()
 
@@ -96,28 +98,28 @@ def test_gothert_coefficients_match_double_precision_solves(monkeypatch):
     from reentry.aero import mirror
 
     corrected = []
-    build = kernels._Preconditioner
+    build = dense._Preconditioner
 
     def counted(a, lu, slivers):
         p = build(a, lu, slivers)
         corrected.append(p.rows.size)
         return p
 
-    potential.clear_solver_cache()
-    monkeypatch.setattr(kernels, "_Preconditioner", counted)
-    fast = potential.GothertModel(mesh, options)
+    gothert.clear_solver_cache()
+    monkeypatch.setattr(dense, "_Preconditioner", counted)
+    fast = gothert.GothertModel(mesh, options)
     fast_sums = fast.coefficients_sums(conditions, mesh.reference, "trefftz", options.base_tags)
     assert len(corrected) == 6 and min(corrected) > 0  # three bodies × even and odd, all corrected
-    potential.clear_solver_cache()
+    gothert.clear_solver_cache()
 
     def direct(d, rhs, *_, **__):
         return scipy.linalg.solve(d, rhs)
 
     monkeypatch.setattr(mirror, "solve_dense", direct)
     monkeypatch.setattr(mirror, "solve_preconditioned", direct)
-    slow = potential.GothertModel(mesh, options)
+    slow = gothert.GothertModel(mesh, options)
     slow_sums = slow.coefficients_sums(conditions, mesh.reference, "trefftz", options.base_tags)
-    potential.clear_solver_cache()
+    gothert.clear_solver_cache()
     assert np.abs(fast_sums - slow_sums).max() < 1e-8 * np.abs(slow_sums).max()
     for f, s in zip(
         _lift_drag_moment(fast_sums, conditions, mesh.reference),
@@ -162,9 +164,9 @@ def test_zero_sideslip_never_factorizes_the_odd_part(monkeypatch):
     of the three others by GMRES; sideslip then adds the odd part's one LU and three GMRES solves."""
     mesh = build_family("glider", {"panel_size_m": 0.4})
     options = PotentialOptions(compressibility="gothert", base_tags=("base",))
-    potential.clear_solver_cache()
+    gothert.clear_solver_cache()
     lus, gmres = _counting(monkeypatch)
-    model = potential.GothertModel(mesh, options)
+    model = gothert.GothertModel(mesh, options)
     _sums(model, ZERO_SIDESLIP, mesh)
     even = model.solver(1.0)._characters[0][1]
     assert even == [0, 2] and len(lus) == 1 and len(gmres) == 3
@@ -180,7 +182,7 @@ def test_zero_sideslip_never_factorizes_the_odd_part(monkeypatch):
     assert len(lus) == 3
     plain.solve(np.array([[np.cos(0.1), np.sin(0.1), 0.0]]))
     assert len(lus) == 4 and not plain._pending
-    potential.clear_solver_cache()
+    gothert.clear_solver_cache()
 
 
 def _close(a, b, rtol=1e-12):
@@ -194,28 +196,28 @@ def test_sideslip_asked_later_gives_the_solve_with_both_parts_at_once():
     preconditioner and start. On the coarse XV, whose compressed bodies change their sliver rows."""
     mesh = build_family("hypersonic_xv", {"panel_size_m": 0.5, "wing_resolution": 6})
     options = PotentialOptions(compressibility="gothert", base_tags=("base",))
-    potential.clear_solver_cache()
-    reference = potential.GothertModel(mesh, options)
+    gothert.clear_solver_cache()
+    reference = gothert.GothertModel(mesh, options)
     for beta in reference.nodes:
         reference.solver(beta, sideslip=True)  # both parts at construction
     full = _sums(reference, SIDESLIP, mesh)
     full_zero = _sums(reference, ZERO_SIDESLIP, mesh)
-    potential.clear_solver_cache()
-    later = potential.GothertModel(mesh, options)
+    gothert.clear_solver_cache()
+    later = gothert.GothertModel(mesh, options)
     zero = _sums(later, ZERO_SIDESLIP, mesh)
     assert all(later.solver(b)._pending for b in later.nodes)
     assert _close(zero, full_zero) and _close(_sums(later, SIDESLIP, mesh), full)
-    potential.clear_solver_cache()
-    first = potential.GothertModel(mesh, options)
+    gothert.clear_solver_cache()
+    first = gothert.GothertModel(mesh, options)
     assert _close(_sums(first, SIDESLIP, mesh), full) and _close(_sums(first, ZERO_SIDESLIP, mesh), full_zero)
-    potential.clear_solver_cache()
-    built = potential.GothertModel(mesh, options)
+    gothert.clear_solver_cache()
+    built = gothert.GothertModel(mesh, options)
     for beta in built.nodes:
         built.solver(beta)  # before the conditions are known
-    again = potential.GothertModel(mesh, options)  # another model of the same mesh: the cached bodies
+    again = gothert.GothertModel(mesh, options)  # another model of the same mesh: the cached bodies
     assert _close(_sums(again, SIDESLIP, mesh), full) and _close(_sums(built, ZERO_SIDESLIP, mesh), full_zero)
     assert np.any(np.abs(full[:, 1]) > 1e-3 * np.abs(full).max())  # sideslip's side force is there
-    potential.clear_solver_cache()
+    gothert.clear_solver_cache()
 
 
 def test_unit_doublets_of_a_solver_are_complete():
@@ -249,7 +251,7 @@ def test_the_progress_path_builds_both_parts_when_sideslip_is_asked(monkeypatch)
 
     monkeypatch.setattr(potential, "_reduced_influence", counted_rows)
     for conditions, pending in ((ZERO_SIDESLIP, [1]), (SIDESLIP, [])):
-        potential.clear_solver_cache()
+        gothert.clear_solver_cache()
         lus, _ = _counting(monkeypatch)
         builds.clear()
         model = MultiRegimeModel(mesh, options=options)
@@ -258,4 +260,4 @@ def test_the_progress_path_builds_both_parts_when_sideslip_is_asked(monkeypatch)
         assert len(lus) == (1 if pending else 2)
         # one influence build per Göthert body: the odd part was not rebuilt afterwards
         assert len(builds) == len(model.solver.nodes)
-    potential.clear_solver_cache()
+    gothert.clear_solver_cache()

@@ -97,7 +97,7 @@ def test_gothert_lift_slope_compressibility_datcom(planform, span, thickness):
     +16 % for the AR-6 rectangular wing, +1 % for the AR-1 delta, where Prandtl–Glauert on C_p would give
     +25 % for both. The interpolation in β between the solved nodes matches a direct solve at Mach 0.7
     within 0.5 %."""
-    from reentry.aero.potential import GothertModel
+    from reentry.aero.gothert import GothertModel
 
     m = wing(span, 1.0, planform, thickness, 16, 24)
     aspect = m.reference.span**2 / m.reference.area

@@ -10,8 +10,8 @@ import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
 
+from reentry.aero.dense_solve import lu_single, solve_dense, solve_preconditioned
 from reentry.aero.options import PotentialOptions
-from reentry.aero.panel_kernels import lu_single, solve_dense, solve_preconditioned
 from reentry.geometry.mesh import Mesh
 from reentry.geometry.remesh import mirror_map
 

@@ -28,6 +28,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reentry.aero.coefficients import AeroCoefficients, FlightConditions, body_axes
+from reentry.aero.gothert import GothertModel
 from reentry.aero.inclination import inclination_coefficients, pressure_coefficients
 from reentry.aero.lowspeed import friction_increments
 from reentry.aero.model import FrictionModel, PressureModel
@@ -38,12 +39,7 @@ from reentry.aero.options import (
     RegimeBand,
     RegimeOptions,
 )
-from reentry.aero.potential import (
-    GothertModel,
-    PotentialSolver,
-    compressible_cp,
-    potential_coefficients,
-)
+from reentry.aero.potential import PotentialSolver, compressible_cp, potential_coefficients
 from reentry.aero.pressure import base_cp
 from reentry.aero.semi_empirical import SemiEmpiricalModel
 from reentry.errors import InputError, ParameterError

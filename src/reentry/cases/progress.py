@@ -14,8 +14,8 @@ import numpy as np
 
 from reentry.aero import FlightConditions
 from reentry.aero.coefficients import AeroCoefficients
+from reentry.aero.gothert import GothertModel
 from reentry.aero.options import GOTHERT_BETA_NODES
-from reentry.aero.potential import GothertModel
 from reentry.aero.regimes import MultiRegimeModel
 
 #: ``progress(done, total)``: ``done`` of ``total`` units of work finished
