@@ -181,6 +181,17 @@ def test_single_objective_ga_with_004_settings_and_slsqp_refinement(tmp_path):
     assert refined.x[0] == pytest.approx(0.5, abs=2e-2)
 
 
+def test_refinement_returns_a_feasible_design_when_slsqp_ends_outside():
+    """From this start SLSQP's end point (30 iterations) violates x₀ ≥ 0.5 by 5.4e-4 (measured); the
+    refinement returns the best feasible design it evaluated instead, near the optimum 0.04 at x₀ = 0.5."""
+    study = sphere_study()
+    refined, res = refine(study, (0.545, 0.3593, 0.2461, 0.2104))
+    end = study.evaluate(tuple(study.lower + np.clip(res.x, 0.0, 1.0) * (study.upper - study.lower)))
+    assert not end.feasible  # the case this test is about: SLSQP ended outside
+    assert refined.feasible and refined.x[0] >= 0.5
+    assert refined.objectives[0] == pytest.approx(0.04, abs=2e-3)
+
+
 def test_results_command_summarizes_a_run(tmp_path):
     proc = _run(["--budget-evals", "8"], tmp_path)
     out, err = proc.communicate(timeout=300)

@@ -266,7 +266,11 @@ def refine(
 ):
     """Gradient-based refinement (SLSQP with finite-difference gradients over the chain) of a design:
     minimizes the weighted sum of the objectives (signed by sense, scaled by their values at ``x0``)
-    subject to the study's constraints. Returns (record at the optimum, scipy result)."""
+    subject to the study's constraints. Returns (record at the optimum, scipy result). SLSQP holds the
+    constraints only to its own tolerance, and within ``max_iterations`` its end point on an active
+    constraint can be infeasible (measured: by 5e-4 from one start of the sphere study, by 1e-6 after a
+    GA): the record returned is then the best feasible design among those it evaluated (x0 included, if
+    feasible), never an infeasible one when a feasible one was seen."""
     base = study.evaluate(x0)
     if not all(math.isfinite(v) for v in base.objectives):
         raise ParameterError("x0", f"the starting design does not evaluate: {base.reason}")
@@ -293,4 +297,11 @@ def refine(
         fun, u0, method="SLSQP", bounds=[(0.0, 1.0)] * len(u0), constraints=cons,
         options={"maxiter": max_iterations, "eps": 1e-3},
     )  # fmt: skip
-    return at(res.x), res
+    end = at(res.x)
+    if not end.feasible:
+        seen = [
+            r for r in (base, *cache.values()) if r.feasible and all(math.isfinite(v) for v in r.objectives)
+        ]
+        if seen:
+            end = min(seen, key=lambda r: float(np.dot(w, np.array(r.pymoo_f(senses)) / scale)))
+    return end, res

@@ -232,43 +232,19 @@ def state_trig(gam, psi, lat):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def unpowered_eom(y, lift, drag, side, alpha, bank, g_r, g_n, omega, trig, out):
-    """:func:`spherical_eom` without thrust or mass flow, the state's sines and cosines given
-    (:func:`state_trig`): the same numbers without sin α, cos α (the thrust terms are zeros there, kept as
-    0·α so that a NaN or infinite α still makes the derivative NaN, as there)"""
+def _spherical_eom_at(y, trig, lift, drag, side, axial, normal, mdot, bank, g_r, g_n, omega, out):
+    """the spherical equations of :func:`.eom.spherical_derivatives` with the state's sines and cosines
+    given (``trig``, :func:`state_trig`) and the thrust by its components along the velocity
+    (``axial`` = T cos α) and normal to it in the lift direction (``normal`` = T sin α), into out"""
     r, v = y[0], y[3]
     sg, cg, sp, cp, sl, cl = trig
     sb, cb = math.sin(bank), math.cos(bank)
-    lift_t = lift + 0.0 * alpha
+    lift_t = lift + normal
     w2 = omega * omega
     out[0] = v * sg
     out[1] = v * cg * sp / (r * cl)
     out[2] = v * cg * cp / r
-    dv = 0.0 * alpha - drag + (-g_r * sg + g_n * cg * cp)
-    out[3] = dv + w2 * r * cl * (sg * cl - cg * sl * cp)
-    vg = lift_t * cb - side * sb + (-g_r * cg - g_n * sg * cp) + v * v * cg / r + 2.0 * omega * v * cl * sp
-    vg = vg + w2 * r * cl * (cg * cl + sg * cp * sl)
-    out[4] = vg / v
-    vcp = lift_t * sb + side * cb - g_n * sp + v * v * cg * cg * sp * (sl / cl) / r
-    vcp = vcp - 2.0 * omega * v * cg * ((sg / cg) * cp * cl - sl) + w2 * r * sp * sl * cl
-    out[5] = vcp / (v * cg)
-    out[6] = -0.0
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def spherical_eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omega, out):
-    """compiled copy of :func:`.eom.spherical_derivatives` (checked against it by a test), into out"""
-    r, lat, v, gam, psi = y[0], y[2], y[3], y[4], y[5]
-    sg, cg = math.sin(gam), math.cos(gam)
-    sp, cp = math.sin(psi), math.cos(psi)
-    sl, cl = math.sin(lat), math.cos(lat)
-    sb, cb = math.sin(bank), math.cos(bank)
-    lift_t = lift + thrust * math.sin(alpha)
-    w2 = omega * omega
-    out[0] = v * sg
-    out[1] = v * cg * sp / (r * cl)
-    out[2] = v * cg * cp / r
-    dv = thrust * math.cos(alpha) - drag + (-g_r * sg + g_n * cg * cp)
+    dv = axial - drag + (-g_r * sg + g_n * cg * cp)
     out[3] = dv + w2 * r * cl * (sg * cl - cg * sl * cp)
     vg = lift_t * cb - side * sb + (-g_r * cg - g_n * sg * cp) + v * v * cg / r + 2.0 * omega * v * cl * sp
     vg = vg + w2 * r * cl * (cg * cl + sg * cp * sl)
@@ -278,6 +254,23 @@ def spherical_eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omeg
     vcp = vcp - 2.0 * omega * v * cg * ((sg / cg) * cp * cl - sl) + w2 * r * sp * sl * cl
     out[5] = vcp / (v * cg)
     out[6] = -mdot
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def unpowered_eom(y, lift, drag, side, alpha, bank, g_r, g_n, omega, trig, out):
+    """:func:`spherical_eom` without thrust or mass flow, the state's sines and cosines given
+    (:func:`state_trig`): the same numbers without sin α, cos α (the thrust terms are zeros there, kept as
+    0·α so that a NaN or infinite α still makes the derivative NaN, as there)"""
+    zero = 0.0 * alpha
+    _spherical_eom_at(y, trig, lift, drag, side, zero, zero, 0.0, bank, g_r, g_n, omega, out)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def spherical_eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omega, out):
+    """compiled copy of :func:`.eom.spherical_derivatives` (checked against it by a test), into out"""
+    trig = state_trig(y[4], y[5], y[2])
+    axial, normal = thrust * math.cos(alpha), thrust * math.sin(alpha)
+    _spherical_eom_at(y, trig, lift, drag, side, axial, normal, mdot, bank, g_r, g_n, omega, out)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
