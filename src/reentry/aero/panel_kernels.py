@@ -26,7 +26,7 @@ FOUR_PI = 4.0 * math.pi
 # ---------------------------------------------------------------------------------------------- kernels
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _solid_angle_triangle(px, py, pz, a, b, c):
     """Signed solid angle of triangle (a, b, c) seen from P (Van Oosterom & Strackee); negative when P is
     on the side the right-handed normal (b − a) × (c − a) points to."""
@@ -36,6 +36,15 @@ def _solid_angle_triangle(px, py, pz, a, b, c):
     l1 = math.sqrt(r1x * r1x + r1y * r1y + r1z * r1z)
     l2 = math.sqrt(r2x * r2x + r2y * r2y + r2z * r2z)
     l3 = math.sqrt(r3x * r3x + r3y * r3y + r3z * r3z)
+    return _solid_angle_from(px, py, pz, a, b, c, l1, l2, l3)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _solid_angle_from(px, py, pz, a, b, c, l1, l2, l3):
+    """:func:`_solid_angle_triangle` with the distances l1, l2, l3 from P to the corners given."""
+    r1x, r1y, r1z = a[0] - px, a[1] - py, a[2] - pz
+    r2x, r2y, r2z = b[0] - px, b[1] - py, b[2] - pz
+    r3x, r3y, r3z = c[0] - px, c[1] - py, c[2] - pz
     num = r1x * (r2y * r3z - r2z * r3y) + r1y * (r2z * r3x - r2x * r3z) + r1z * (r2x * r3y - r2y * r3x)
     d12 = r1x * r2x + r1y * r2y + r1z * r2z
     d13 = r1x * r3x + r1y * r3y + r1z * r3z
@@ -101,20 +110,6 @@ def _edge_frames(corners, nverts, normals):
             inward[p, k, 1] = normal[2] * tx - normal[0] * tz
             inward[p, k, 2] = normal[0] * ty - normal[1] * tx
     return length, inward
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _solid_angle_from(px, py, pz, a, b, c, l1, l2, l3):
-    """:func:`_solid_angle_triangle` with the distances from P to the corners given."""
-    r1x, r1y, r1z = a[0] - px, a[1] - py, a[2] - pz
-    r2x, r2y, r2z = b[0] - px, b[1] - py, b[2] - pz
-    r3x, r3y, r3z = c[0] - px, c[1] - py, c[2] - pz
-    num = r1x * (r2y * r3z - r2z * r3y) + r1y * (r2z * r3x - r2x * r3z) + r1z * (r2x * r3y - r2y * r3x)
-    d12 = r1x * r2x + r1y * r2y + r1z * r2z
-    d13 = r1x * r3x + r1y * r3y + r1z * r3z
-    d23 = r2x * r3x + r2y * r3y + r2z * r3z
-    den = l1 * l2 * l3 + d12 * l3 + d13 * l2 + d23 * l1
-    return 2.0 * math.atan2(num, den)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
