@@ -5,6 +5,7 @@ four factorizations gave them."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 import reentry.aero.gothert as gothert
 from reentry.aero import FlightConditions
@@ -53,4 +54,40 @@ def test_a_mesh_built_again_reuses_its_solved_bodies():
     other = gothert.GothertModel(build_family("wedge", {"length_m": 1.5}), options)
     other.coefficients_sums(CONDITIONS, other.mesh.reference)
     assert gothert.cached_solvers() == 8 and other.solver(1.0) is not first.solver(1.0)
+    gothert.clear_solver_cache()
+
+
+def test_a_point_query_solves_goethert_at_exactly_the_asked_mach_numbers():
+    """``point_query``: a few Mach numbers in the potential regime are solved at their own β (one
+    factorization for one Mach number); a Mach number in the blend, as many as the nodes, or a model
+    flown through Mach keeps the interpolation nodes. At a node's Mach number both give the same body;
+    between nodes they differ by the cubic interpolation's error (measured ≤ 1.3e-3 on the glider)."""
+    from reentry.aero.model import PressureModel
+    from reentry.aero.options import GOTHERT_BETA_NODES
+    from reentry.aero.regimes import MultiRegimeModel, RegimeOptions, point_query
+    from reentry.cases.progress import factorizations
+
+    o = RegimeOptions()
+    assert point_query([0.5], o).gothert_nodes == pytest.approx((np.sqrt(0.75),), abs=1e-15)
+    nodes = point_query([0.5, 0.3, 0.5, 3.0], o).gothert_nodes
+    assert nodes == pytest.approx((np.sqrt(0.75), np.sqrt(0.91)), abs=1e-15)
+    assert point_query([0.5, 0.85], o) is o  # the blend takes the Mach derivative at M1
+    assert point_query([0.1, 0.2, 0.3, 0.4], o) is o  # as many as the nodes
+    assert point_query([2.0, 5.0], o) is o
+    assert point_query([0.5], RegimeOptions(potential=PotentialOptions())).gothert_nodes is None
+    mesh = build_family("glider", {"panel_size_m": 0.4})
+    alpha = np.radians([0.0, 5.0, 10.0])
+    for mach, tol in ((0.6, 1e-9), (0.5, 2e-3)):
+        cond = FlightConditions.grid([mach], alpha, 0.0, np.nan)
+        nodes = MultiRegimeModel(mesh, PressureModel(), None, o)
+        exact = MultiRegimeModel(mesh, PressureModel(), None, point_query([mach], o))
+        assert factorizations(nodes, [mach]) == len(GOTHERT_BETA_NODES)
+        assert factorizations(exact, [mach]) == 1
+        a, b = nodes.coefficients(cond), exact.coefficients(cond)
+        assert exact.solver.nodes == (pytest.approx(np.sqrt(1.0 - mach**2), abs=1e-15),)
+        for k in ("CL", "CD", "Cm"):
+            x, y = getattr(a, k), getattr(b, k)
+            assert np.abs(x - y).max() <= tol * np.abs(x).max(), (mach, k)
+    # off the nodes (Mach 0.5, the loop's last) the two differ: the tolerance above is not vacuous
+    assert np.abs(a.Cm - b.Cm).max() > 1e-5 * np.abs(a.Cm).max()
     gothert.clear_solver_cache()

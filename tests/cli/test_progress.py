@@ -183,7 +183,7 @@ def test_commands_hand_their_progress_bar_the_work_done(monkeypatch, capsys):
     mc = bars["6 dispersed entries of entry_003_rescue.toml"]
     assert mc.calls[-1] == (8.0, 8.0)
     panel = next(r for d, r in bars.items() if "panel method" in d)
-    assert panel.calls[-1] == (5.0, 5.0)  # Göthert's four factorizations and the coefficients
+    assert panel.calls[-1] == (3.0, 3.0)  # a Göthert body per asked Mach number, then the coefficients
     for r in bars.values():
         r.check()
 

@@ -128,7 +128,9 @@ class RegimeOptions:
     reference-temperature friction together), the altitude used for its Reynolds number where a
     condition has none [m], ``only``: one
     regime at every Mach number, and ``semi_empirical``: 003's semi-empirical model at every Mach number
-    instead of the panel methods (``None``, the default)."""
+    instead of the panel methods (``None``, the default); ``gothert_nodes``: the β = √(1 − M²) of Göthert's
+    solved bodies (``None``: :data:`GOTHERT_BETA_NODES`, interpolated between for any Mach number; a point
+    query of a few Mach numbers solves at exactly theirs, see :func:`reentry.aero.regimes.point_query`)."""
 
     subsonic_mach_max: float = 0.8
     supersonic_mach_min: float = 1.2
@@ -139,8 +141,14 @@ class RegimeOptions:
     friction_altitude: float = 0.0
     only: str | None = None
     semi_empirical: SemiEmpiricalOptions | None = None
+    gothert_nodes: tuple[float, ...] | None = None
 
     def __post_init__(self) -> None:
+        nodes = self.gothert_nodes
+        if nodes is not None and (
+            not nodes or len(set(nodes)) != len(nodes) or not all(0.0 < b <= 1.0 for b in nodes)
+        ):
+            raise InputError("", f"Göthert nodes must be distinct values of β in (0, 1], got {nodes}")
         m1, m2 = self.subsonic_mach_max, self.supersonic_mach_min
         if not 0.0 < m1 < 1.0 < m2:
             raise InputError(

@@ -22,6 +22,7 @@ Per-Mach-band overrides force one regime on a band (``potential`` needs M below 
 
 from __future__ import annotations
 
+import dataclasses
 import warnings
 
 import numpy as np
@@ -34,6 +35,7 @@ from reentry.aero.lowspeed import friction_increments
 from reentry.aero.model import FrictionModel, PressureModel
 from reentry.aero.options import (
     BLEND_STEP,
+    GOTHERT_BETA_NODES,
     GOTHERT_MACH_LIMIT,
     PotentialOptions,
     RegimeBand,
@@ -98,6 +100,35 @@ def regimes_needed(mach: ArrayLike, options: RegimeOptions) -> RegimeOptions | N
     return None if np.all(select_regimes(mach, options) == "inclination") else options
 
 
+def point_query(mach: ArrayLike, options: RegimeOptions) -> RegimeOptions:
+    """``options`` for coefficients asked at these Mach numbers only (a query, not a model flown through
+    a Mach range): Göthert's bodies solved at exactly the β = √(1 − M²) of each panel-method Mach number
+    instead of at the interpolation nodes, when they are fewer than the nodes, Göthert's rule is the
+    compressibility and no Mach number is in the transonic blend (which takes the panel method's Mach
+    derivative at M₁). Exact Göthert at each asked Mach, one factorization (the other bodies by GMRES
+    preconditioned with it) instead of four. A model flown through Mach (trajectories, databases) keeps
+    the nodes, so that its coefficients are smooth in Mach; otherwise ``options`` unchanged."""
+    m = np.unique(np.atleast_1d(np.asarray(mach, float)))
+    which = select_regimes(m, options)
+    asked = m[which == "potential"]
+    nodes = options.gothert_nodes or GOTHERT_BETA_NODES
+    if (
+        options.potential.compressibility != "gothert"
+        or options.semi_empirical is not None
+        or np.any(which == "blend")
+        or asked.size == 0
+        or asked.size >= len(nodes)
+    ):
+        return options
+    beta = []
+    for mach_k in asked[::-1]:  # β decreasing, as the nodes (the largest is factorized)
+        b = float(np.sqrt(1.0 - mach_k * mach_k))
+        while np.sqrt(1.0 - b * b) < mach_k:  # the body's Mach limit √(1 − β²) must admit mach_k
+            b = float(np.nextafter(b, 0.0))
+        beta.append(b)
+    return dataclasses.replace(options, gothert_nodes=tuple(beta))
+
+
 class MultiRegimeModel:
     """Coefficients of one vehicle mesh at any Mach number; the panel-method solver is built on first use
     (one influence matrix for all subsonic conditions)."""
@@ -129,7 +160,8 @@ class MultiRegimeModel:
         """The panel method: one solver (Prandtl–Glauert, Kármán–Tsien, none) or Göthert's four."""
         if self._solver is None:
             if self.options.potential.compressibility == "gothert":
-                self._solver = GothertModel(self.mesh, self.options.potential)
+                nodes = self.options.gothert_nodes or GOTHERT_BETA_NODES
+                self._solver = GothertModel(self.mesh, self.options.potential, nodes)
             else:
                 self._solver = PotentialSolver(self.mesh, self.options.potential)
         return self._solver
@@ -299,6 +331,7 @@ __all__ = [
     "PotentialOptions",
     "RegimeBand",
     "RegimeOptions",
+    "point_query",
     "potential_mach_limit",
     "regimes_needed",
     "select_regimes",

@@ -57,7 +57,9 @@ def factorizations(model: MultiRegimeModel, mach) -> int:
     which = model.regimes(np.asarray(mach, dtype=float))
     if not np.isin(which, ("potential", "blend")).any():
         return 0
-    return len(GOTHERT_BETA_NODES) if model.options.potential.compressibility == "gothert" else 1
+    if model.options.potential.compressibility != "gothert":
+        return 1
+    return len(model.options.gothert_nodes or GOTHERT_BETA_NODES)
 
 
 def panel_coefficients(

@@ -164,9 +164,11 @@ def _cmd_aero(args: argparse.Namespace) -> int:
     n_alt = np.size(alt)
     check_aero(mesh.n_panels, len(mach) * alpha.size * beta.size * n_alt, args.force)
     cond = FlightConditions.grid(mach, alpha, beta, alt)
-    from reentry.aero.regimes import MultiRegimeModel
+    from reentry.aero.regimes import MultiRegimeModel, point_query
 
     regimes = _regimes_for(case.vehicle.aero, mach, args.regime)
+    if regimes is not None:
+        regimes = point_query(mach, regimes)  # Göthert at exactly the asked Mach numbers
     # one model for the coefficients and the --vtu pressures: its panel-method solutions are built once
     multi = MultiRegimeModel(mesh, model, friction, regimes or regime_options(case.vehicle.aero))
     if regimes is None:
@@ -176,7 +178,7 @@ def _cmd_aero(args: argparse.Namespace) -> int:
 
         what = f"{case.vehicle.name}: panel method on {mesh.n_panels} panels"
         with working(wanted(args.json), what) as step:
-            # a bar over the factorizations (one, or Göthert's four) and the coefficients
+            # a bar over the factorizations (one, or one per Göthert body) and the coefficients
             coeffs = panel_coefficients(multi, cond, Counter(step, 0))
     if args.xcg_m is not None:
         p = coeffs.moment_point
