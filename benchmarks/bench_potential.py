@@ -7,8 +7,9 @@ pure-Python influence loop (a slice of rows, scaled), a fresh dense solve per co
 previous algorithm (the full system, ``symmetry=False``, and four factorizations for Göthert's rule).
 
 Part 2, every shipped vehicle's default file as ``reentry aero FILE --mach 0.5`` runs it, in a fresh
-process each (target < 10 s, no panel-limit error), wall and CPU seconds; for the glider also the previous
-algorithm in the same run (the meshes above 12,000 panels were refused by it). Timings on a loaded
+process each (target < 10 s, no panel-limit error), wall and CPU seconds, beside the same command with
+Göthert's four interpolation nodes (as before the point query solved Mach 0.5's own β); for the glider also
+the previous algorithm in the same run (the meshes above 12,000 panels were refused by it). Timings on a loaded
 machine are inflated: compare the ratios, and CPU seconds over wall seconds.
 
 Part 3 (``--split FILE ...``): where the seconds of ``reentry aero FILE --mach 0.5`` go, in a fresh
@@ -145,13 +146,17 @@ def solver_part() -> None:
     )
 
 
-def _cli(path: str, previous: bool = False) -> tuple[int, float, float, str]:
+def _cli(path: str, previous: bool = False, nodes: bool = False) -> tuple[int, float, float, str]:
     """(exit status, wall s, CPU s, last stderr line) of ``reentry aero PATH --mach 0.5`` in a fresh
-    process; ``previous``: with the full system and four factorizations (the algorithm before)."""
+    process; ``previous``: with the full system and four factorizations (the algorithm before);
+    ``nodes`` (implied by ``previous``): Göthert's four interpolation nodes instead of the point query's
+    one body at Mach 0.5's own β."""
     code = (
         "import sys, reentry.aero.potential as p, reentry.aero.options as o, dataclasses\n"
         "from reentry.cli.main import main\n"
     )
+    if previous or nodes:
+        code += "import reentry.aero.regimes as r\nr.point_query = lambda mach, options: options\n"
     if previous:
         code += (
             "import reentry.aero.mirror as m\n"
@@ -172,13 +177,18 @@ def _cli(path: str, previous: bool = False) -> tuple[int, float, float, str]:
 
 def vehicles_part() -> None:
     """Every default vehicle file at Mach 0.5 as ``reentry aero VEHICLE --mach 0.5`` runs it."""
-    print("vehicle | panels | target | measured wall (CPU) | baseline wall (CPU) | ratio")
+    print(
+        "vehicle | panels | target | measured wall (CPU) | four Göthert nodes wall (CPU) | ratio | "
+        "glider: previous algorithm | ratio"
+    )
     for path in sorted(glob.glob("examples/vehicles/*.toml")):
         case = load_case(path)
         panels = vehicle_mesh(case.vehicle.family, dict(case.vehicle.parameters)).n_panels
         rc, wall, cpu, err = _cli(path)
         status = "" if rc == 0 else f"  FAILED rc={rc}: {err}"
         line = f"{path} | {panels} | < {TARGET_S:.0f} s | {wall:.1f} s ({cpu:.1f} CPU-s)"
+        _, wall4, cpu4, _ = _cli(path, nodes=True)
+        line += f" | {wall4:.1f} s ({cpu4:.1f} CPU-s) | {wall4 / wall:.1f}x"
         if path.endswith("glider.toml"):
             _, wall0, cpu0, _ = _cli(path, previous=True)
             line += f" | previous {wall0:.1f} s ({cpu0:.1f} CPU-s) | {wall0 / wall:.1f}x"
