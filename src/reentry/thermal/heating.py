@@ -11,7 +11,9 @@ Correlations of the form q = C ρ∞^N V∞^M (003 eq. 4.2, after Tauber / Ander
 - Sutton–Graves (:class:`.SuttonGraves`) for the stagnation point as an alternative.
 φ is the local body angle to the freestream (the panel's impact angle), x the running length from the
 stagnation point, x_T the length from the transition point, where the local Reynolds number behind an
-oblique shock at the panel's inclination (γ = 1.4) reaches Re_tr (003 §4: 1e6).
+oblique shock at the panel's inclination (γ = 1.4) reaches Re_tr (003 §4: 1e6), or, with
+``transition_edge="normal_shock_entropy"``, that of the blunt-body edge state (the normal shock's
+entropy at the oblique shock's surface pressure).
 h_w/h_0 = c_p T_w / (c_p T∞ + V²/2) with c_p = 1004.5 J/(kg K).
 """
 
@@ -88,9 +90,29 @@ def turbulent_plate_heat_flux(density, speed, angle, x_t, wall_temperature, hw_h
     return _turbulent_ufunc(density, speed, angle, x_t, wall_temperature, hw_h0)
 
 
-def transition_length(density, speed, temperature, angle, reynolds=1.0e6, gamma=1.4) -> FloatArray:
-    """Running length where ρ1 V1 x / μ1 = Re_tr with the state behind an oblique shock at the panel
-    inclination (normal shock where it detaches), as 003 §4 does [m]."""
+#: boundary-layer edge states for the transition Reynolds number (see :func:`transition_length`)
+TRANSITION_EDGES = ("oblique_shock", "normal_shock_entropy")
+
+
+def transition_length(
+    density, speed, temperature, angle, reynolds=1.0e6, gamma=1.4, edge="oblique_shock"
+) -> FloatArray:
+    """Running length where ρ1 V1 x / μ1 = Re_tr [m], the edge state ρ1, V1, μ1 (Sutherland) of a
+    perfect gas of ratio γ over a flat surface at the inclination ``angle`` [rad]:
+
+    - ``edge="oblique_shock"``: the state behind an oblique shock at that inclination (normal shock where
+      it detaches), as 003 §4(a) writes it ("oblique shock theory (with γ = 1.4) based on the angle of
+      attack of the flat lower surface");
+    - ``edge="normal_shock_entropy"``: the blunt-body edge (the "normal-shock entropy" edge of
+      engineering aeroheating codes such as MINIVER, against their "oblique-shock entropy"; normal-shock
+      relations and Rayleigh's pitot formula as in NACA Report 1135): the air that reaches the surface
+      behind a blunt nose has crossed the near-normal part of the bow shock, so the edge state is the
+      normal shock's total pressure p0' expanded isentropically (total enthalpy kept) to the surface
+      pressure of the oblique shock; hotter, thinner and slower than the oblique-shock state, its unit
+      Reynolds number is 4–5 times lower at 2–3.5 km/s on 20–28° (perfect gas, γ = 1.4).
+    """
+    if edge not in TRANSITION_EDGES:
+        raise ParameterError("transition_edge", f"must be one of {', '.join(TRANSITION_EDGES)}, got {edge!r}")
     t = np.asarray(temperature, float)
     v = np.asarray(speed, float)
     a = np.sqrt(gamma * AIR_GAS_CONSTANT * t)
@@ -104,11 +126,31 @@ def transition_length(density, speed, temperature, angle, reynolds=1.0e6, gamma=
     t_ratio = (
         (2.0 * gamma * mn**2 - (gamma - 1.0)) * ((gamma - 1.0) * mn**2 + 2.0) / ((gamma + 1.0) ** 2 * mn**2)
     )
-    delta = np.where(attached, phi, beta)
-    # attached: tangential velocity conserved; detached: the normal-shock speed ratio ρ∞/ρ1
-    v1 = np.where(attached, v * np.cos(beta) / np.cos(np.clip(beta - delta, -1.5, 1.5)), v / rho_ratio)
-    rho1 = np.asarray(density) * rho_ratio
-    mu1 = sutherland_viscosity(t * t_ratio)
+    rho_inf = np.asarray(density, float)
+    if edge == "normal_shock_entropy":
+        # surface pressure of the oblique shock (of the normal shock where it detaches); the edge air
+        # has the normal shock's total pressure (Rayleigh pitot formula) and the freestream total
+        # enthalpy: isentropic from p0' down to that pressure
+        mf = np.maximum(m, 1.0001)
+        p_ratio = 1.0 + 2.0 * gamma / (gamma + 1.0) * (mn**2 - 1.0)
+        pitot = (
+            (((gamma + 1.0) ** 2 * mf**2) / (4.0 * gamma * mf**2 - 2.0 * (gamma - 1.0)))
+            ** (gamma / (gamma - 1.0))
+            * (1.0 - gamma + 2.0 * gamma * mf**2)
+            / (gamma + 1.0)
+        )
+        cp = gamma / (gamma - 1.0) * AIR_GAS_CONSTANT
+        total = t + 0.5 * v**2 / cp
+        t1 = total * np.minimum(p_ratio / pitot, 1.0) ** ((gamma - 1.0) / gamma)
+        v1 = np.sqrt(np.maximum(2.0 * cp * (total - t1), 0.0))
+        rho1 = rho_inf * p_ratio * t / t1
+    else:
+        t1 = t * t_ratio
+        delta = np.where(attached, phi, beta)
+        # attached: tangential velocity conserved; detached: the normal-shock speed ratio ρ∞/ρ1
+        v1 = np.where(attached, v * np.cos(beta) / np.cos(np.clip(beta - delta, -1.5, 1.5)), v / rho_ratio)
+        rho1 = rho_inf * rho_ratio
+    mu1 = sutherland_viscosity(t1)
     return reynolds * mu1 / np.maximum(rho1 * v1, 1e-30)
 
 
@@ -176,6 +218,7 @@ def panel_heating(
     stagnation: str = "tauber",
     emissivity: float = 0.85,
     turbulent_origin: str = "transition",
+    transition_edge: str = "oblique_shock",
 ) -> PanelHeating:
     """Heat flux on every panel of ``mesh`` along ``trajectory`` (its α, β = 0).
 
@@ -194,6 +237,8 @@ def panel_heating(
     ``turbulent_origin``: x_T from the transition point (003 §4(a), "transition") or from a virtual
     origin ahead of it where the turbulent heating equals the laminar heating at transition ("virtual";
     003 notes the effective origin lies ahead).
+    ``transition_edge``: the edge state of the transition Reynolds number (:func:`transition_length`):
+    "oblique_shock" (003 §4(a)) or "normal_shock_entropy" (the blunt-body edge).
     """
     stagnation = _check_options(mesh, nose_radius, leeward_fraction, stagnation, emissivity, turbulent_origin)
     sel = slice(None, None, every)
@@ -209,7 +254,9 @@ def panel_heating(
     # the transition length depends on the panel only through φ at each time: evaluate it on a 0.25° grid
     # of φ per time and interpolate (the oblique-shock solve on every panel and time dominated the cost)
     grid = np.linspace(0.0, 0.5 * np.pi, 361)
-    x_grid = transition_length(rho[:, None], v[:, None], temp[:, None], grid[None, :], transition_reynolds)
+    x_grid = transition_length(
+        rho[:, None], v[:, None], temp[:, None], grid[None, :], transition_reynolds, edge=transition_edge
+    )
     q, slope, windward = _panel_flux(
         np.ascontiguousarray(mesh.normals, dtype=float),
         np.ascontiguousarray(mesh.centroids, dtype=float),
