@@ -146,16 +146,18 @@ def test_lower_surface_transition_003_s7c(guided):
     edge); its unit Reynolds number is 4.2 (3.5 km/s) to 4.8–5.0 (2.1–2.5 km/s) times lower. With 003's
     Re_tr = 1e6 on it: transition at 3788 s, 2.11 km/s, 38.8 km, 520 s after the limit phase (003: 550
     s), 224 s before Mach 4 (003: 250 s before 4450 s); the point jumps from 674 K to 1165 K (003: a rise
-    to below 1200 K); structure 475 K (003: 470 K). The case file carries it as the oblique-shock Re_tr
-    that passes the point at the same time (4.8e6, within 1 s), checked here.
+    to below 1200 K); structure 475 K (003: 470 K). The case file
+    names that edge (``[thermal] transition_edge``) with 003's Re_tr; as an oblique-shock Re_tr the same
+    transition on this flight would be 4.8e6 (within 1 s).
     """
     case, _, h = guided
     tr = h.trajectory
     th = case.thermal
     x = th.lower_surface_x_m
-    i = _turbulent_from(tr, x, th.transition_reynolds)
-    # the case's Re_tr is 003's 1e6 on the blunt-body edge state
-    assert abs(tr.time[i] - tr.time[_turbulent_from(tr, x, 1.0e6, edge="normal_shock_entropy")]) < 10.0
+    # the case: 003's Re_tr = 1e6 on the blunt-body edge state
+    assert th.transition_reynolds == 1.0e6 and th.transition_edge == "normal_shock_entropy"
+    i = _turbulent_from(tr, x, th.transition_reynolds, edge=th.transition_edge)
+    assert abs(tr.time[i] - tr.time[_turbulent_from(tr, x, 4.8e6)]) < 10.0
     # 003 §4(a)'s own edge with 1e6 would have it at 3.5 km/s, some 300 s earlier
     k = _turbulent_from(tr, x, 1.0e6)
     assert tr.speed[k] > 3000.0 and tr.time[k] < tr.time[i] - 200.0
@@ -232,7 +234,8 @@ def test_times_from_deorbit_figs_9_and_11(guided):
     # 4200 s), a few hundred seconds before the Mach 4 boundary of the aerodynamic model (003: its g
     # excess at a regime boundary at 4450 s)
     th = case.thermal
-    turbulent = coast.from_deorbit(tr.time[_turbulent_from(tr, th.lower_surface_x_m, th.transition_reynolds)])
+    i = _turbulent_from(tr, th.lower_surface_x_m, th.transition_reynolds, edge=th.transition_edge)
+    turbulent = coast.from_deorbit(tr.time[i])
     assert turbulent - held[-1] == pytest.approx(550.0, rel=0.15)
     mach4 = coast.from_deorbit(tr.time[np.nonzero(tr.mach < 4.0)[0][0]])
     assert 100.0 < mach4 - turbulent < 400.0

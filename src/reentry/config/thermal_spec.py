@@ -104,6 +104,13 @@ class ThermalSpec(_Model):
         description="turbulent running length x_T from the transition point (003 §4a) or from a virtual "
         "origin ahead of it where the turbulent heating equals the laminar heating at transition",
     )
+    transition_edge: Literal["oblique_shock", "normal_shock_entropy"] = Field(
+        "oblique_shock",
+        description="boundary-layer edge state of the transition Reynolds number: behind an oblique shock "
+        "at the surface's inclination (003 §4a as written) or the blunt-body edge, the normal shock's "
+        "entropy at that surface pressure (003's results on its blunt vehicle; see "
+        "thermal.heating.transition_length)",
+    )
     hot_wall: bool = Field(
         True,
         description="heating falls with the wall temperature, (1 − h_w/h_0) of 003 eqs. 4.3–4.4, coupled to "

@@ -305,4 +305,5 @@ def vehicle_heating(vehicle: Vehicle, trajectory: Trajectory, options: TPSOption
         stagnation=options.stagnation_correlation,
         emissivity=options.body_material.emissivity,
         turbulent_origin=options.turbulent_origin,
+        transition_edge=options.transition_edge,
     )

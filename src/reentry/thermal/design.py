@@ -66,6 +66,7 @@ class TPSOptions:
     wall_model: Literal["energy_balance", "radiative_equilibrium"] = "energy_balance"
     stagnation_correlation: str = "tauber"
     turbulent_origin: str = "transition"
+    transition_edge: str = "oblique_shock"
     hot_wall: bool = True
     conduction_scheme: str = "backward_euler"
     structure: bool = True
