@@ -6,12 +6,14 @@ its lateral logic and capture latch), on the spherical rotating or planar equati
   :func:`.integrate.fly_adaptive`) or fixed-step RK4 (the shared :func:`.integrate.rk4_step_for`
   compiled around the compiled stage, as :func:`.integrate.fly_rk4`), recorded as :func:`.simulate`
   records, with the controls as flown; :func:`.simulate` uses it by default where the inputs allow.
-- :func:`compiled_batch`: Monte Carlo, one RK4 trajectory per thread (``prange``); each trajectory
-  depends only on its own samples, so a seed gives the same result whatever the thread count.
+- :func:`compiled_batch`: Monte Carlo, one RK4 trajectory per thread (``prange``, the runs handed out
+  in chunks of :data:`BATCH_CHUNK`); each trajectory depends only on its own samples, so a seed gives
+  the same result whatever the thread count.
 
 The RK4 loop (:func:`_fly_loop`) runs on borrowed views of its arrays (:func:`.kernels.borrowed`: no
 atomic reference counting per kernel call), computes the state's sines and cosines once for the law and
-the first stage (:func:`.kernels.state_trig`) and takes a step's starting air data from the previous
+the first stage (:func:`.kernels.state_trig`), the held bank's sine and cosine once for the step's
+four stages, and takes a step's starting air data from the previous
 step's stop check: the same numbers as the plain loop, bit for bit (tests/trajectory/
 test_compiled_speedups.py).
 
@@ -29,6 +31,7 @@ import functools
 import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 from numba import njit, prange
 
@@ -44,8 +47,8 @@ from reentry.trajectory.kernels import (
     aero_pack,
     air_data,
     borrowed,
-    derivative,
-    derivative_at,
+    derivative_held,
+    derivative_sc,
     law_command_at,
     law_state,
     pack,
@@ -66,14 +69,17 @@ from reentry.trajectory.vehicle import VehicleModel
 TABLE_TOLERANCE = 1e-4
 #: the tabulated atmosphere's grid step [m]
 TABLE_STEP = 5.0
+#: runs a thread of :func:`compiled_batch` takes at a time (``numba.parallel_chunksize``)
+BATCH_CHUNK = 16
 
 
 @njit(cache=True, inline="always", error_model="numpy")
 def _held_stage(t, y, args, out):
-    """dy/dt with (α, σ) held, into out: the RK4 stage of the compiled path"""
-    d, w, fac, alpha, bank = args
+    """dy/dt with (α, σ) held, into out: the RK4 stage of the compiled path (``args`` holds sin σ, cos σ,
+    found once per step)"""
+    d, w, fac, alpha, sb, cb = args
     r, _, lat, v, _, _, m, _, rho, mach = air_data(y, d, fac)
-    derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, w, fac, out)
+    derivative_held(y, r, lat, v, m, rho, mach, alpha, sb, cb, d, w, fac, out)
 
 
 _rk4_step = njit(cache=True, error_model="numpy")(rk4_step_for(_held_stage))
@@ -128,7 +134,8 @@ def _fly_loop(y, dt, t_max, out_step, d, limits, fac, heat_k, nose, record, bufs
         trig = state_trig(gam, psi, lat)
         alpha, bank = law_command_at(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach, trig)
         w[0], w[1], w[2] = w[3], w[4], w[5]
-        lift, drag, side = derivative_at(y, r, v, m, rho, mach, alpha, bank, d, w, fac, trig, k[0])
+        sb, cb = math.sin(bank), math.cos(bank)
+        lift, drag, side = derivative_sc(y, r, v, m, rho, mach, alpha, sb, cb, d, w, fac, trig, k[0])
         if record:
             slot = math.floor(t / out_step + 1e-9)
             if slot > last and i_rec < n_rec - 1:
@@ -142,7 +149,7 @@ def _fly_loop(y, dt, t_max, out_step, d, limits, fac, heat_k, nose, record, bufs
             peak_q = max(peak_q, 0.5 * rho * v * v)
             if nose > 0:
                 peak_h = max(peak_h, heat_k * math.sqrt(rho / nose) * v**3)
-        _rk4_step(t, y, h, (d, w, fac, alpha, bank), k, y_new)
+        _rk4_step(t, y, h, (d, w, fac, alpha, sb, cb), k, y_new)
         at = air_data(y_new, d, fac)
         g_new = _stop_values(at[7], at[3], at[9], limits[0], limits[1], limits[2], limits[3])
         for j in range(4):
@@ -283,7 +290,10 @@ def compiled_batch(vehicle, initial, law, y0s, factors, planet, atmosphere, stop
         return None
     nose = float(heating.nose_radius) if heating is not None else -1.0
     k = float(getattr(heating, "k", SUTTON_GRAVES_EARTH))
-    out = _batch(y0s, step, stop.time_max, d, limits, np.stack(factors), k, nose)
+    # runs handed to the threads in chunks as they free up, not one equal share each: a thread slowed
+    # by other work on its core (or a share of long runs) no longer holds the batch up
+    with numba.parallel_chunksize(BATCH_CHUNK):
+        out = _batch(y0s, step, stop.time_max, d, limits, np.stack(factors), k, nose)
     peak_h = out[2] if heating is not None else np.full(y0s.shape[1], np.nan)
     return out[0], out[1], peak_h, out[3], out[4:10], out[10].astype(np.int64)
 

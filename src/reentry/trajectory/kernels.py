@@ -236,9 +236,15 @@ def _spherical_eom_at(y, trig, lift, drag, side, axial, normal, mdot, bank, g_r,
     """the spherical equations of :func:`.eom.spherical_derivatives` with the state's sines and cosines
     given (``trig``, :func:`state_trig`) and the thrust by its components along the velocity
     (``axial`` = T cos α) and normal to it in the lift direction (``normal`` = T sin α), into out"""
+    sb, cb = math.sin(bank), math.cos(bank)
+    _spherical_eom_sc(y, trig, lift, drag, side, axial, normal, mdot, sb, cb, g_r, g_n, omega, out)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _spherical_eom_sc(y, trig, lift, drag, side, axial, normal, mdot, sb, cb, g_r, g_n, omega, out):
+    """:func:`_spherical_eom_at` with the bank angle's sine and cosine given"""
     r, v = y[0], y[3]
     sg, cg, sp, cp, sl, cl = trig
-    sb, cb = math.sin(bank), math.cos(bank)
     lift_t = lift + normal
     w2 = omega * omega
     out[0] = v * sg
@@ -262,7 +268,16 @@ def unpowered_eom(y, lift, drag, side, alpha, bank, g_r, g_n, omega, trig, out):
     (:func:`state_trig`): the same numbers without sin α, cos α (the thrust terms are zeros there, kept as
     0·α so that a NaN or infinite α still makes the derivative NaN, as there)"""
     zero = 0.0 * alpha
-    _spherical_eom_at(y, trig, lift, drag, side, zero, zero, 0.0, bank, g_r, g_n, omega, out)
+    _spherical_eom_sc(y, trig, lift, drag, side, zero, zero, 0.0, math.sin(bank), math.cos(bank), g_r, g_n,
+                      omega, out)  # fmt: skip
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def unpowered_eom_sc(y, lift, drag, side, alpha, sb, cb, g_r, g_n, omega, trig, out):
+    """:func:`unpowered_eom` with the bank angle's sine and cosine given (the RK4 stages of a step hold
+    the bank: its sine and cosine are found once per step, the same numbers)"""
+    zero = 0.0 * alpha
+    _spherical_eom_sc(y, trig, lift, drag, side, zero, zero, 0.0, sb, cb, g_r, g_n, omega, out)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -312,6 +327,19 @@ def derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, w, fac, out):
 @njit(cache=True, inline="always", error_model="numpy")
 def derivative_at(y, r, v, m, rho, mach, alpha, bank, d, w, fac, trig, out):
     """:func:`derivative` with the state's :func:`state_trig` given"""
+    return derivative_sc(y, r, v, m, rho, mach, alpha, math.sin(bank), math.cos(bank), d, w, fac, trig, out)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def derivative_held(y, r, lat, v, m, rho, mach, alpha, sb, cb, d, w, fac, out):
+    """:func:`derivative` with the bank angle's sine and cosine given (an RK4 stage, the bank held)"""
+    trig = state_trig(y[4], y[5], lat) if d[PLANAR] == 0.0 else (0.0, 1.0, 1.0, 0.0, 0.0, 1.0)
+    return derivative_sc(y, r, v, m, rho, mach, alpha, sb, cb, d, w, fac, trig, out)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def derivative_sc(y, r, v, m, rho, mach, alpha, sb, cb, d, w, fac, trig, out):
+    """:func:`derivative_at` with the bank angle's sine and cosine given"""
     qs_m = 0.5 * rho * v * v * d[S_REF] / m
     if d[SAME_AERO] != 0.0 and mach == w[W_MACH] and alpha == w[W_ALPHA]:
         cl, cd = w[W_CL], w[W_CD]
@@ -325,7 +353,7 @@ def derivative_at(y, r, v, m, rho, mach, alpha, bank, d, w, fac, trig, out):
         planar_eom(y, lift, drag, d[MU], d[RADIUS], out)
     else:
         g_r, g_n = gravity_at(r, trig[4], trig[5], d[MU], d[RADIUS], d[J2])
-        unpowered_eom(y, lift, drag, side, alpha, bank, g_r, g_n, d[OMEGA], trig, out)
+        unpowered_eom_sc(y, lift, drag, side, alpha, sb, cb, g_r, g_n, d[OMEGA], trig, out)
     return lift, drag, side
 
 

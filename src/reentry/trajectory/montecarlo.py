@@ -156,6 +156,12 @@ def monte_carlo(
     return _result(peak_g, peak_q, peak_h, end.time, end.state, end.code, initial, planet, samples, users)
 
 
+#: an RK4 step [s] at which the Monte Carlo of the 003 guided entry keeps the statistics of a 0.25 s step
+#: within 0.5 % (peak load factor, dynamic pressure and heat flux, flight time, range, final speed; the
+#: 1 s step within 0.13 %) and every run's stop reason (tests/trajectory/test_montecarlo_convergence.py):
+#: half the work of the 1 s step, for campaigns that accept that tolerance
+CONVERGED_STEP = 2.0
+
 #: chunks of runs a compiled batch is flown in when progress is reported (each at least 64 runs)
 PROGRESS_CHUNKS = 20
 
