@@ -30,9 +30,9 @@ from reentry.trajectory.events import crossed, stop_values
 from reentry.trajectory.kernels import (
     air_data,
     borrowed,
-    derivative_at,
+    derivative_sc,
     law_command,
-    law_command_at,
+    law_command_sc,
     law_state,
     node_time,
     state_trig,
@@ -56,12 +56,12 @@ def tableau() -> tuple:
 
 @njit(cache=True, inline="always", error_model="numpy")
 def stage(y, d, w, fac, out):
-    """dy/dt with the law's command at the state, law state frozen; returns (α, σ)"""
+    """dy/dt with the law's command at the state, law state frozen (the bank by its sine and cosine,
+    :func:`.kernels.law_command_sc`)"""
     r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, d, fac)
     trig = state_trig(gam, psi, lat)
-    alpha, bank = law_command_at(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig)
-    derivative_at(y, r, v, m, rho, mach, alpha, bank, d, w, fac, trig, out)
-    return alpha, bank
+    alpha, sb, cb = law_command_sc(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig)
+    derivative_sc(y, r, v, m, rho, mach, alpha, sb, cb, d, w, fac, trig, out)
 
 
 @njit(cache=True, error_model="numpy")

@@ -443,12 +443,34 @@ def law_command_at(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig):
     w[3], w[4], w[5] = w[0], w[1], w[2]
     if d[o + L_KIND] == SCHEDULE:
         return alpha0, bank0
-    return _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig)
+    alpha, ratio, on, sign = _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig)
+    return alpha, (math.acos(ratio) if on else 0.0) * sign
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def law_command_sc(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig):
+    """(α, sin σ, cos σ) of :func:`law_command_at`: for drag tracking, whose bank is ± arccos of the
+    commanded ratio ρ, cos σ = ρ and sin σ = ± √((1 − ρ)(1 + ρ)) without the arc cosine and its sine
+    and cosine (the same to rounding; the adaptive path's stages, which fly the bank they command)"""
+    o = int(d[LAW_AT])
+    var, n = d[o + L_VAR], int(d[o + L_NP])
+    x = v if var == 0.0 else (mach if var == 1.0 else h)
+    p = o + L_DATA
+    alpha0, bank0 = interp_near(x, d, p, p + n, n, w, H_SCHED, p + 2 * n)
+    w[3], w[4], w[5] = w[0], w[1], w[2]
+    if d[o + L_KIND] == SCHEDULE:
+        return alpha0, math.sin(bank0), math.cos(bank0)
+    alpha, ratio, on, sign = _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig)
+    if on:
+        return alpha, sign * math.sqrt((1.0 - ratio) * (1.0 + ratio)), ratio
+    return alpha, sign * 0.0, 1.0
 
 
 @njit(cache=True, inline="always", error_model="numpy")
 def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig):
-    """003 §6(c) drag tracking (reentry.guidance.DragTracking.command), α_ref = alpha0"""
+    """003 §6(c) drag tracking (reentry.guidance.DragTracking.command), α_ref = alpha0: (α, the ratio
+    ρ = (L/D)_v,cmd / (L/D) clipped to [−1, 1], whether the bank is flown (tracking and within the
+    reference's speeds), the bank's sign): σ = sign · arccos ρ where flown, else sign · 0"""
     g = o + L_GAINS
     k_d, k_h, k_a, scale_h = d[g], d[g + 1], d[g + 2], d[g + 3]
     mu, omega, entry_drag, s_ref = d[g + 4], d[g + 5], d[g + 6], d[g + 7]
@@ -474,10 +496,11 @@ def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig
     ratio = min(max(ldv_cmd / (ld if ld > 0 else 1e-9), -1.0), 1.0)
     tracking = w[0] != 0.0 or (a_d >= entry_drag and hdot >= hdot_ref)
     w[3] = 1.0 if tracking else 0.0
-    bank = math.acos(ratio) if (tracking and v >= d[ref]) else 0.0
+    on = tracking and v >= d[ref]
+    sign = 1.0
     mode = d[g + 8]
     if mode == LATERAL_ONE_SIDE:
-        bank *= w[1]
+        sign = w[1]
     elif mode == LATERAL_DEADBAND:
         nv = o + L_NORMAL
         c = cos_lat
@@ -493,8 +516,8 @@ def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig
             side = -1.0
             w[5] = w[2] + 1.0
         w[4] = side
-        bank *= side
-    return alpha, bank
+        sign = side
+    return alpha, ratio, on, sign
 
 
 @njit(cache=True, error_model="numpy")
