@@ -2,7 +2,9 @@
 ``entry_002_alpha50.toml`` on the compiled path of ``simulate()``, against a lean baseline in the same
 run: plain ``scipy.integrate.solve_ivp(DOP853)`` with a ``math``-based Python right-hand side of the
 same equations (same guidance law, same tables, same tolerances); Monte Carlo of 10,000 dispersed
-guided entries on the compiled path, 2 threads. Each row prints target, measured, baseline, ratio.
+guided entries on the compiled path, 2 threads, at RK4 1 s and at ``CONVERGED_STEP`` (2 s, whose
+statistics a test holds to a 0.25 s step's within 0.5 %). Each row prints target, measured, baseline,
+ratio.
 
 Run: python benchmarks/bench_trajectory.py [--skip-mc] [--mc N]
 """
@@ -30,7 +32,7 @@ from reentry.trajectory import kernels as kn
 from reentry.trajectory.adaptive import fly
 from reentry.trajectory.dynamics import dynamics_for
 from reentry.trajectory.fast import _tableau, compiled_inputs
-from reentry.trajectory.montecarlo import Dispersions, monte_carlo
+from reentry.trajectory.montecarlo import CONVERGED_STEP, Dispersions, monte_carlo
 
 CASES = Path(__file__).resolve().parents[1] / "examples" / "cases"
 
@@ -258,6 +260,17 @@ def row_monte_carlo(n: int) -> None:
     print(f"  ratio                {t_np / t_mc:8.1f}x")
     g = s["peak_load_factor_g"]
     print(f"  peak g mean {g['mean']:.3f}, p99 {g['p99']:.3f}; stops {s['stop_reasons']}")
+    # the same campaign at the RK4 step whose statistics stay within 0.5 % of a 0.25 s step's
+    # (tests/trajectory/test_montecarlo_convergence.py)
+    kw["step"] = CONVERGED_STEP
+    t0, c0 = time.perf_counter(), time.process_time()
+    res2 = monte_carlo(*args, n, disp, 1, **kw)
+    t_2, c_2 = time.perf_counter() - t0, time.process_time() - c0
+    s2 = res2.statistics()
+    g2 = s2["peak_load_factor_g"]
+    per = c_2 / n * 1e3
+    print(f"  at RK4 {CONVERGED_STEP:g} s        {t_2:8.2f} s  ({c_2:.2f} CPU-s, {per:.2f} CPU-ms per entry)")
+    print(f"  peak g mean {g2['mean']:.3f}, p99 {g2['p99']:.3f}; stops {s2['stop_reasons']}")
 
 
 def main() -> None:
