@@ -13,9 +13,13 @@ node_time`), so the kink lies on a step boundary (003: 622 accepted + 141 reject
 instead of 16,676). The steps then differ from the reference's where a node is crossed; both are
 solutions to the tolerance (003 to 1200 s, rtol 1e-9: final states 2.7e-7 apart, the reference 5.4e-7
 from a 1e-12 solution, this path 2.7e-7). The controls at every stage are the law's command with the
-law state frozen over the step (as the reference); the law state advances once per accepted step, at
-its end. Stops are located on the 7th-order dense output by Brent's method to 4 ε, the accuracy of the
-reference's ``brentq``. The step loop runs on borrowed views of its arrays (:func:`.kernels.borrowed`).
+law state frozen over the step (as the reference), the bank flown by its sine and cosine
+(:func:`.kernels.law_command_sc`: no arc cosine per stage); the law state advances once per accepted
+step, at its end. Of the 003 kernel's time (2.1 ms at rtol 1e-9, 10,685 RHS calls), the outputs every
+second take ~37 %: the three extra stages of the dense output per step and the law at each output
+(1.34 ms with no outputs). Stops are located on the 7th-order dense output by Brent's method to 4 ε,
+the accuracy of the reference's ``brentq``. The step loop runs on borrowed views of its arrays
+(:func:`.kernels.borrowed`).
 """
 
 from __future__ import annotations

@@ -18,7 +18,10 @@ C_L, C_D tables, bilinear, clamped at the edges).
 
 The hot callers compute a state's sines and cosines once (:func:`state_trig`) and pass them to the law
 (:func:`law_command_at`) and the equations (:func:`derivative_at`, with :func:`unpowered_eom`, the
-compiled path's thrust-free form of :func:`spherical_eom`): the same numbers as the plain forms.
+compiled path's thrust-free form of :func:`spherical_eom`): the same numbers as the plain forms. The
+``_sc`` forms take or give the bank by its sine and cosine: the RK4 stages of a step hold one bank
+(found once per step, the same numbers), and the adaptive stages fly drag tracking's σ = ± arccos ρ as
+cos σ = ρ, sin σ = ± √((1 − ρ)(1 + ρ)) (:func:`law_command_sc`; the same to rounding).
 
 The compiled functions use numba's numpy error model: a division by zero gives inf or NaN, as the
 numpy reference path does, instead of a per-division check raising ZeroDivisionError.
