@@ -329,6 +329,143 @@ def _vertex_neighbours(mesh: Mesh) -> sp.csr_matrix:
     return (inc.T @ inc).tocsr()
 
 
+def _pairs_of(adj: sp.csr_matrix, rows: NDArray[np.intp]) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """For each of ``rows`` its neighbours in the CSR adjacency ``adj``: (position in rows, neighbour)."""
+    counts = np.diff(adj.indptr)[rows]
+    at = np.repeat(np.arange(rows.size), counts)
+    first = np.repeat(adj.indptr[rows] - np.cumsum(counts) + counts, counts)
+    return at, adj.indices[first + np.arange(at.size)]
+
+
+def _crosses_wake(
+    p: FloatArray, q: FloatArray, te_start: FloatArray, te_end: FloatArray
+) -> NDArray[np.bool_]:
+    """Whether each segment p → q (n, 3) crosses one of the flat wake strips shed along +x from the
+    trailing-edge edges te_start → te_end (k, 3), each strip widened on both sides by the segment's
+    length and forward by four: a segment that passes within its own length of the line where a
+    strip's side edge meets the body (the wake's attachment on a fuselage behind a wing root), or just
+    ahead of its start between a wing's thin trailing-edge region and the fuselage, crosses the cut of
+    the potential there. End points within 1e-9 segment lengths of a strip's plane
+    are on neither side."""
+    out = np.zeros(p.shape[0], bool)
+    seg = np.linalg.norm(q - p, axis=1)
+    tol = 1e-9 * seg
+    x_hat = np.array([1.0, 0.0, 0.0])
+    for a, b in zip(te_start, te_end, strict=True):
+        e = b - a
+        n = np.cross(e, x_hat)
+        size = float(np.linalg.norm(n))
+        if size < 1e-12 * float(np.linalg.norm(e)) or size == 0.0:
+            continue  # a streamwise edge: no strip
+        n /= size
+        dp = (p - a) @ n
+        dq = (q - a) @ n
+        cross = ((dp > tol) & (dq < -tol)) | ((dp < -tol) & (dq > tol))
+        if not cross.any():
+            continue
+        k = np.nonzero(cross)[0]
+        t = dp[k] / (dp[k] - dq[k])
+        r = p[k] + t[:, None] * (q[k] - p[k]) - a
+        # r = s e + u x̂ in the strip's plane: s along the edge (0 to 1), u downstream of it
+        ee, ex = float(e @ e), float(e[0])
+        det = ee - ex * ex
+        re, rx = r @ e, r[:, 0]
+        s = (re - ex * rx) / det
+        u = (rx * ee - ex * re) / det
+        reach = seg[k] / math.sqrt(ee)
+        out[k] |= (s >= -reach) & (s <= 1.0 + reach) & (u >= -4.0 * seg[k])
+    return out
+
+
+def _pierces_surface(
+    mesh: Mesh,
+    flat: tuple[FloatArray, NDArray[np.int64], FloatArray, FloatArray],
+    adj: sp.csr_matrix,
+    i: NDArray[np.intp],
+    j: NDArray[np.intp],
+) -> NDArray[np.bool_]:
+    """Whether the segment between the centroids of panels i and j passes through another flat panel
+    (``flat``: :func:`_flat_panels`) that shares a vertex with i or j: the two lie on either side of a
+    thin part of the body (a wing near its trailing edge, a fin, a union's seam), not across the fluid.
+    Its end points must lie on either side of that panel's plane by 5 % of the segment's length (not a
+    segment along a coplanar or gently curved neighbour), and the crossing point inside its polygon or
+    on its boundary (to 1e-9 of the segment: a mirror-image segment gives the same answer)."""
+    corners, nverts, _, cen = flat
+    nrm = mesh.normals
+    out = np.zeros(i.size, bool)
+    chunk = 20000
+    for lo in range(0, i.size, chunk):
+        sel = np.arange(lo, min(lo + chunk, i.size))
+        at_i, k_i = _pairs_of(adj, i[sel])
+        at_j, k_j = _pairs_of(adj, j[sel])
+        at = np.concatenate([at_i, at_j])
+        k = np.concatenate([k_i, k_j])
+        other = (k != i[sel][at]) & (k != j[sel][at])
+        at, k = at[other], k[other]
+        p = cen[i[sel][at]]
+        d = cen[j[sel][at]] - p
+        seg = np.linalg.norm(d, axis=1)
+        hp = np.einsum("ij,ij->i", p - cen[k], nrm[k])
+        hq = hp + np.einsum("ij,ij->i", d, nrm[k])
+        tol = 0.05 * seg
+        sides = ((hp > tol) & (hq < -tol)) | ((hp < -tol) & (hq > tol))
+        at, k, p, d, seg, hp, hq = at[sides], k[sides], p[sides], d[sides], seg[sides], hp[sides], hq[sides]
+        x = p + (hp / (hp - hq))[:, None] * d  # the crossing point in the panel's plane
+        inside = np.ones(k.size, bool)
+        for e in range(4):
+            a = corners[k, e]
+            b = corners[k, (e + 1) % 4]
+            b = np.where((nverts[k] == 3)[:, None] & (e == 2), corners[k, 0], b)
+            edge = b - a
+            # the signed distance of the crossing point inside the edge (n × t points inwards)
+            inward = np.cross(nrm[k], edge)
+            size = np.linalg.norm(inward, axis=1)
+            dist = np.einsum("ij,ij->i", x - a, inward) / np.where(size > 0.0, size, 1.0)
+            use = (size > 0.0) & ~((nverts[k] == 3) & (e == 3))
+            inside &= ~use | (dist >= -1e-9 * seg)
+        pierced = np.zeros(sel.size, bool)
+        np.logical_or.at(pierced, at, inside)
+        out[sel] = pierced
+    return out
+
+
+def _cut_pairs(
+    mesh: Mesh,
+    flat: tuple[FloatArray, NDArray[np.int64], FloatArray, FloatArray],
+    te_start: FloatArray,
+    te_end: FloatArray,
+) -> sp.csr_matrix:
+    """The pairs of vertex neighbours (panels i ≠ j whose normals are less than 90° apart: those the
+    surface gradient and the sliver equations would use) that lie on either side of a jump of μ,
+    symmetric (P, P), boolean.
+
+    μ is the outer perturbation potential: it jumps by the wake's strength across a trailing edge and
+    across the line where a wake meets the body (a wing root's wake along the fuselage side), and
+    changes by about as much across a body's thin parts near a trailing edge. On a union mesh the panels
+    on either side of such a jump can share a vertex a few millimetres apart (the fragments of a
+    fuselage panel cut by a wing root, the wing's upper and lower surfaces where they meet it), and a
+    least-squares gradient or a sliver's mean across them has μ change by the wake's strength over
+    millimetres (C_p of −1e2 to −1e4 on the hypersonic_xv fuselage behind the wing root). A pair is cut
+    when the segment between its centroids crosses a wake strip (widened by the segment's length,
+    :func:`_crosses_wake`) or passes through another panel (:func:`_pierces_surface`); ``flat``: the
+    flat panels (:func:`_flat_panels`), ``te_start``, ``te_end``: the trailing-edge edges' ends (k, 3)."""
+    n_pan = mesh.n_panels
+    cen = flat[3]
+    adj = _vertex_neighbours(mesh)
+    tri = sp.triu(adj, k=1).tocoo()
+    i, j = tri.row.astype(np.intp), tri.col.astype(np.intp)
+    nrm = mesh.normals
+    same = np.einsum("ij,ij->i", nrm[i], nrm[j]) > 1e-9
+    i, j = i[same], j[same]
+    p, q = cen[i], cen[j]
+    cut = _pierces_surface(mesh, flat, adj, i, j)
+    if te_start.shape[0]:
+        cut |= _crosses_wake(p, q, te_start, te_end)
+    i, j = i[cut], j[cut]
+    ones = np.ones(2 * i.size, bool)
+    return sp.csr_matrix((ones, (np.r_[i, j], np.r_[j, i])), shape=(n_pan, n_pan))
+
+
 def _slivers(mesh: Mesh, corners: FloatArray, max_aspect: float) -> NDArray[np.bool_]:
     """Panels whose longest edge squared over area exceeds ``max_aspect`` (an equilateral triangle: 2.3,
     a 10:1 rectangle: 10)."""
@@ -337,13 +474,19 @@ def _slivers(mesh: Mesh, corners: FloatArray, max_aspect: float) -> NDArray[np.b
 
 
 def _gradient_operator(
-    mesh: Mesh, upper: NDArray[np.intp], lower: NDArray[np.intp], cen: FloatArray
+    mesh: Mesh,
+    upper: NDArray[np.intp],
+    lower: NDArray[np.intp],
+    cen: FloatArray,
+    cut: sp.csr_matrix | None = None,
 ) -> sp.csr_matrix:
     """Sparse (3P, P) matrix giving the tangential surface gradient of a per-panel field (rows 3i..3i+2).
 
     Least squares of a linear field in each panel's tangent plane over the panels sharing a vertex with
     it, weighted by 1/d², leaving out neighbours across trailing edges and those whose normal differs by
-    more than 90° (the field is not smooth there). Vectorized over all (panel, neighbour) pairs: the 2×2
+    more than 90° (the field is not smooth there), and the pairs of ``cut`` (:func:`_cut_pairs`: across
+    a wake's attachment on the body or a thin part of it); a panel whose neighbours lie nearly in a line
+    (condition number above about 1e4) has none. Vectorized over all (panel, neighbour) pairs: the 2×2
     normal equations of every panel are summed with ``bincount`` and inverted in closed form."""
     n_pan = mesh.n_panels
     nrm = mesh.normals
@@ -354,6 +497,8 @@ def _gradient_operator(
     if upper.size:  # the two panels of each trailing-edge edge (``upper``, ``lower``)
         blocked = np.concatenate([upper * n_pan + lower, lower * n_pan + upper])
         keep &= ~np.isin(i * n_pan + j, blocked)
+    if cut is not None and cut.nnz:  # neighbours across a jump of μ (:func:`_cut_pairs`)
+        keep &= np.asarray(cut[i, j]).ravel() == 0
     i, j = i[keep], j[keep]
     # a tangent basis per panel: e1 = n × (x̂, or ŷ where n is near x̂), e2 = n × e1
     axis = np.where(np.abs(nrm[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
@@ -369,7 +514,11 @@ def _gradient_operator(
     myy = np.bincount(i, y * y * w, n_pan)
     det = mxx * myy - mxy * mxy
     count = np.bincount(i, minlength=n_pan)
-    sound = (count >= 2) & (np.abs(det) >= 1e-12 * (mxx + myy) ** 2)
+    # a well-posed fit: neighbours spread in angle, the normal equations' condition number below about
+    # 1e4 (det / trace² = κ / (1 + κ)²; 0.25 for an even spread whatever the panels' aspect ratio, as
+    # the weights 1/d² leave only directions), else no gradient: the tiny end faces and fragments of a
+    # union's seams, whose neighbours lie nearly in a line, had C_p of −1e4 to −2e7 from it
+    sound = (count >= 2) & (np.abs(det) >= 1e-4 * (mxx + myy) ** 2)
     pick = sound[i]
     i, j, x, y, w = i[pick], j[pick], x[pick], y[pick], w[pick]
     det = det[i]
@@ -399,17 +548,26 @@ def _sliver_rows(
     rows: NDArray[np.intp] | None = None,
     column: NDArray[np.intp] | None = None,
     signs: FloatArray | None = None,
+    cut: sp.csr_matrix | None = None,
+    folded: NDArray[np.bool_] | None = None,
 ) -> None:
-    """In place: each sliver's equation becomes μ_i = the area-weighted mean μ of its sound neighbours.
-    ``rows``: the panels whose equations ``d`` and ``rhs`` hold, in order (default: all); with
-    ``column`` and ``signs`` (see :func:`_reduced_influence`) ``d`` is (n_char, rows, n_red), the
-    equations in mirror-reduced unknowns."""
+    """In place: each sliver's equation becomes μ_i = the area-weighted mean μ of its sound neighbours
+    (not those across a jump of μ: the pairs of ``cut``, :func:`_cut_pairs`; of a ``folded`` panel, those
+    facing the other way, its surroundings). ``rows``: the panels whose
+    equations ``d`` and ``rhs`` hold, in order (default: all); with ``column`` and ``signs`` (see
+    :func:`_reduced_influence`) ``d`` is (n_char, rows, n_red), the equations in mirror-reduced
+    unknowns."""
     adj = _vertex_neighbours(mesh)
     rows = np.arange(mesh.n_panels) if rows is None else np.asarray(rows)
     for r in np.nonzero(slivers[rows])[0]:
         i = rows[r]
         nb = adj.indices[adj.indptr[i] : adj.indptr[i + 1]]
-        nb = nb[(nb != i) & ~slivers[nb] & (mesh.normals[nb] @ mesh.normals[i] > 0.0)]
+        facing = -mesh.normals[i] if folded is not None and folded[i] else mesh.normals[i]
+        ok = (nb != i) & ~slivers[nb] & (mesh.normals[nb] @ facing > 0.0)
+        if cut is not None and cut.nnz:
+            same_side = ok & ~np.isin(nb, cut.indices[cut.indptr[i] : cut.indptr[i + 1]])
+            ok = same_side if same_side.any() else ok  # none left on its side: all, as without a cut
+        nb = nb[ok]
         rhs[r] = 0.0
         w = -mesh.areas[nb] / mesh.areas[nb].sum() if nb.size else np.zeros(0)
         if column is None:

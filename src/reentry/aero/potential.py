@@ -65,6 +65,7 @@ from reentry.aero.mirror import (
 )
 from reentry.aero.options import MAX_DENSE_PANELS, PotentialOptions
 from reentry.aero.panel_kernels import (
+    _cut_pairs,
     _flat_panels,
     _gradient_operator,
     _influence,
@@ -73,7 +74,7 @@ from reentry.aero.panel_kernels import (
     _slivers,
 )
 from reentry.aero.pressure import base_cp
-from reentry.aero.wake import TrailingEdges, _wake_panels, trailing_edges
+from reentry.aero.wake import TrailingEdges, _wake_panels, folded_panels, trailing_edges
 from reentry.errors import InputError
 from reentry.geometry.mesh import Mesh, MeshError, Reference
 from reentry.geometry.remesh import coarsened, nearest_panels
@@ -211,7 +212,17 @@ class PotentialSolver:
     as large as the even one's: 0.58 GB per Starship body); it is built again on demand, the same
     influence rows for its character alone, and solved with the same preconditioner and start as at
     construction (``relatives`` as they were then), so that the doublets are those of a construction
-    with ``sideslip`` on, whichever part is asked for first."""
+    with ``sideslip`` on, whichever part is asked for first.
+
+    ``jump_cut`` (default: the options' ``jump_cut`` field where they have one, else off): neither the
+    surface gradient nor a sliver's mean spans two panels on either side of a jump of μ — across the
+    line where a wake meets the body behind a wing root, or through a thin part of the body
+    (:func:`reentry.aero.panel_kernels._cut_pairs`). On the hypersonic_xv union meshes the fuselage
+    fragments behind the wing root otherwise difference μ across the wake's strength over millimetres
+    (C_p of −1e2 to −2e3 there; L/q at α = 8° of −0.8 to 4.7 m² over 12 sampled vehicles, 1.8 to 5.1
+    with it). Off by default while tests/validation/test_tsuchiya_hypersonic_xv_stability.py keeps the
+    neutral points measured without it (Mach 0.3: 61.1 %, 50 % without the base wake; 63.7 %, 54.4 %
+    with it, where a fuselage fragment behind the wing-root trailing edge carried C_p = −417 at α = 8°)."""
 
     def __init__(
         self,
@@ -221,8 +232,12 @@ class PotentialSolver:
         relatives: Relatives | None = None,
         keep_factors: bool = False,
         sideslip: bool = False,
+        jump_cut: bool | None = None,
     ) -> None:
         self.options = options or PotentialOptions()
+        if jump_cut is None:  # an options field of that name where the options have one
+            jump_cut = bool(getattr(self.options, "jump_cut", False))
+        self.jump_cut = jump_cut
         if np.any(mesh.areas <= 0.0):
             raise MeshError(f"{int(np.sum(mesh.areas <= 0.0))} panels have zero area; repair the mesh first")
         self.source_mesh = mesh
@@ -234,15 +249,25 @@ class PotentialSolver:
         elif mirrors is None or mesh is not self.source_mesh:
             mirrors = mirror_group(mesh, self.options)
         self.mirrors = mirrors
-        corners, _, _, cen = _flat_panels(mesh)
+        flat = _flat_panels(mesh)
+        corners, _, _, cen = flat
         # the collocation equations of one panel of each mirror orbit (all panels without symmetry)
         self._reps = _representatives(self.mirrors)
         _check_size(self._reps.size, mesh)
         _, _, self._characters, _ = _reduction(self.mirrors, self._reps)
         # sliver panels (e.g. from mesh unions) make ill-posed collocation equations: theirs are replaced
         # by μ_i = the area-weighted mean of the μ of their sound vertex neighbours
-        self._sliver_mask = _slivers(mesh, corners, self.options.max_aspect_ratio)
+        # a panel folded over within the surface (a union's seam) takes its surroundings' μ as a sliver
+        # does: the fold's three layers then cancel to one (see :func:`reentry.aero.wake.folded_panels`)
+        self._folded = folded_panels(mesh)
+        self._sliver_mask = _slivers(mesh, corners, self.options.max_aspect_ratio) | self._folded
         self.slivers = int(self._sliver_mask.sum())
+        # neighbours across a jump of μ (a wake's attachment on the body, a thin part of it): neither
+        # the surface gradient nor a sliver's mean spans them (with ``jump_cut``)
+        self._cut = None
+        if jump_cut:
+            ends = mesh.vertices[self.edges.vertices] if self.edges.count else np.zeros((0, 2, 3))
+            self._cut = _cut_pairs(mesh, flat, ends[:, 0], ends[:, 1])
         self.relatives = relatives or Relatives()
         self._keeps = keep_factors
         self.factors: dict = {}
@@ -253,7 +278,7 @@ class PotentialSolver:
         eager = [c for c in range(len(self._characters)) if c not in lazy]
         self.matrix_bytes = self._solve_characters(eager, {})
         self.collocation = cen
-        gradient = _gradient_operator(mesh, self.edges.upper, self.edges.lower, cen)
+        gradient = _gradient_operator(mesh, self.edges.upper, self.edges.lower, cen, self._cut)
         self.gradient = _symmetrized_gradient(gradient, self.mirrors)
         self._source_map: NDArray[np.intp] | None = None
 
@@ -268,7 +293,7 @@ class PotentialSolver:
             mesh, self.edges, _flat_panels(mesh), self.options, self._reps, column, signs
         )
         if self.slivers:
-            _sliver_rows(mesh, self._sliver_mask, d, rhs, self._reps, column, signs)
+            _sliver_rows(mesh, self._sliver_mask, d, rhs, self._reps, column, signs, self._cut, self._folded)
         return d, rhs
 
     def _solve_characters(self, which: list[int], memo: dict) -> int:

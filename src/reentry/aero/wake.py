@@ -52,12 +52,30 @@ def _edge_panels(mesh: Mesh) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArra
     return pairs, owner[first], owner[first + 1]
 
 
+def folded_panels(mesh: Mesh, edges=None) -> NDArray[np.bool_]:
+    """Panels turned over within a surface: their normal is within 26° of opposite to those of the
+    panels across every one of their edges (P,). A mesh union can leave such folds where coplanar
+    parts overlap (the hypersonic_xv wing strips and elevons: a triangle of 2e-5 m² lying inverted in
+    the lower surface, its edges with its neighbours as sharp as a trailing edge); a trailing edge's
+    panel is opposed across one edge only, its partner's. ``edges``: :func:`_edge_panels` of the mesh,
+    if at hand."""
+    _, p1, p2 = edges if edges is not None else _edge_panels(mesh)
+    n = mesh.normals
+    against = np.einsum("ij,ij->i", n[p1], n[p2]) < -0.9
+    opposed = np.bincount(p1[against], minlength=mesh.n_panels) + np.bincount(
+        p2[against], minlength=mesh.n_panels
+    )
+    sides = np.bincount(p1, minlength=mesh.n_panels) + np.bincount(p2, minlength=mesh.n_panels)
+    return (opposed >= 3) & (opposed == sides)
+
+
 def trailing_edges(mesh: Mesh, options: PotentialOptions | None = None) -> TrailingEdges:
     """Sharp trailing edges: edges whose two panels' normals differ by more than
     ``trailing_edge_angle`` (dihedral angle) where the two surfaces end towards the back (the mean
     direction from their centroids to the edge has an aft component), the fold is convex and the edge
-    is not within 25° of streamwise (no side edges, no fin-root junctions), and neither panel faces aft
-    within 45° (no base rims). The upper panel is the one whose normal points up (+z)."""
+    is not within 25° of streamwise (no side edges, no fin-root junctions), neither panel faces aft
+    within 45° (no base rims), and neither panel is folded over (:func:`folded_panels`). The upper
+    panel is the one whose normal points up (+z)."""
     options = options or PotentialOptions()
     pairs, p1, p2 = _edge_panels(mesh)
     n = mesh.normals
@@ -83,7 +101,9 @@ def trailing_edges(mesh: Mesh, options: PotentialOptions | None = None) -> Trail
     # a fold between two surfaces, not the rim of an aft-facing base (a cone's base meets its side at
     # more than 100°, but the flow leaves there by separation, not by a Kutta condition)
     not_base = (n[p1, 0] < 0.7) & (n[p2, 0] < 0.7)
-    pick = sharp & behind & convex & crossflow & not_base
+    # not the edge of a panel turned over within a surface (a union's seam), as sharp as a trailing edge
+    folded = folded_panels(mesh, (pairs, p1, p2))
+    pick = sharp & behind & convex & crossflow & not_base & ~folded[p1] & ~folded[p2]
     if options.wake_tags:
         tagged = np.isin(mesh.tags, list(options.wake_tags))
         pick &= tagged[p1] & tagged[p2]
