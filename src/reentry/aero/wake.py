@@ -53,20 +53,28 @@ def _edge_panels(mesh: Mesh) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArra
 
 
 def folded_panels(mesh: Mesh, edges=None) -> NDArray[np.bool_]:
-    """Panels turned over within a surface: their normal is within 26° of opposite to those of the
-    panels across every one of their edges (P,). A mesh union can leave such folds where coplanar
-    parts overlap (the hypersonic_xv wing strips and elevons: a triangle of 2e-5 m² lying inverted in
-    the lower surface, its edges with its neighbours as sharp as a trailing edge); a trailing edge's
-    panel is opposed across one edge only, its partner's. ``edges``: :func:`_edge_panels` of the mesh,
-    if at hand."""
+    """Panels turned over within a surface (P,): their normal is within 26° of opposite to those of
+    the panels across two or more of their edges, and across each other edge the neighbour is such a
+    panel too (a fold of one or several triangles). A mesh union can leave such folds where coplanar
+    parts overlap (the hypersonic_xv wing strips and elevons: triangles of 2e-5 to 3e-4 m² lying
+    inverted in the lower surface over an elevon panel, their edges as sharp as a trailing edge, the
+    coincident opposite panels a near null space of the doublet system: μ of ±1.6 and L/q of −8e4 m²
+    on one vehicle); a trailing edge's panel is opposed across one edge only, its partner's.
+    ``edges``: :func:`_edge_panels` of the mesh, if at hand."""
     _, p1, p2 = edges if edges is not None else _edge_panels(mesh)
     n = mesh.normals
     against = np.einsum("ij,ij->i", n[p1], n[p2]) < -0.9
     opposed = np.bincount(p1[against], minlength=mesh.n_panels) + np.bincount(
         p2[against], minlength=mesh.n_panels
     )
-    sides = np.bincount(p1, minlength=mesh.n_panels) + np.bincount(p2, minlength=mesh.n_panels)
-    return (opposed >= 3) & (opposed == sides)
+    # opposed across two edges or more, and across the others a panel that is so too (a fold of
+    # several triangles); a trailing edge's panel is opposed across one edge, its partner's
+    candidate = opposed >= 2
+    loose = ~against & (~candidate[p1] | ~candidate[p2])
+    unfolded = np.bincount(p1[loose], minlength=mesh.n_panels) + np.bincount(
+        p2[loose], minlength=mesh.n_panels
+    )
+    return candidate & (unfolded == 0)
 
 
 def trailing_edges(mesh: Mesh, options: PotentialOptions | None = None) -> TrailingEdges:
