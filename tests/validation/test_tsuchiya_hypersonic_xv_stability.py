@@ -14,8 +14,9 @@ neutral point aft by about 1 % of l_f (59.9 % with ``engine_count = 0``, 61.1 % 
 panels); the panel method still closes their intake faces (it has no flow-through condition).
 
 Measured (``panel_size_m`` 0.3, 4,646 panels; slope of C_m about 0.57 l_f against C_L over α = 0, 4, 8°):
-neutral point 61.1 % at Mach 0.3, 61.3 % at 0.7 (panel method), 60.0 % at 3, 58.2 % at 5 (inclination
-methods); without the base wake 50 % at Mach 0.3. 001 prints no number for the neutral point (Fig. 8 is
+neutral point 63.7 % at Mach 0.3, 63.8 % at 0.7 (panel method, with its jump cut; 61.1 and 61.3 % before
+it), 60.0 % at 3, 58.2 % at 5 (inclination methods); without the base wake 54.4 % at Mach 0.3 (50 % before
+the cut). 001 prints no number for the neutral point (Fig. 8 is
 a curve of C_m), so the test asserts the statements: stable at every Mach number about the 57 % c.g.,
 the neutral point moving forward from the subsonic to the hypersonic, and within 2 % of l_f of the c.g.
 at Mach 5 ("the very limit").
@@ -65,8 +66,19 @@ def test_aerodynamic_centre_behind_the_cg_moves_forward_with_mach():
 
 
 def test_without_the_base_wake_the_subsonic_neutral_point_is_ahead_of_the_cg():
-    """The cause: the fuselage without its Kutta condition (Munk's couple)."""
-    spec = load_case(CASE).vehicle.aero.model_copy(update={"base_wake": False})
+    """The cause: the fuselage without its Kutta condition (Munk's couple). The base wake moves the Mach
+    0.3 neutral point aft by 9 % of l_f, from ahead of the c.g. to behind it.
+
+    Re-baselined with the panel method's jump cut (``PotentialOptions.jump_cut``, issues 17/19): before
+    it, this neutral point was 50 %, set in part by an artefact: a fuselage fragment behind the wing-root
+    trailing edge, where μ jumps by the root wake's strength between union fragments millimetres apart,
+    carried C_p = −417 at α = 8° and a moment change of −0.98 m³ between α 4° and 8°. With the cut 54.4 %
+    (the base wake's case: 61.1 → 63.7 %). The statement tested is unchanged: ahead of the 57 % c.g.
+    without the base wake, behind it with."""
+    aero = load_case(CASE).vehicle.aero
+    spec = aero.model_copy(update={"base_wake": False})
     (x_np,) = _neutral_points(spec, (0.3,))
-    assert x_np < X_CG - 0.03
-    assert x_np == pytest.approx(0.50, abs=0.03)
+    (with_wake,) = _neutral_points(aero, (0.3,))
+    assert x_np < X_CG - 0.015
+    assert x_np == pytest.approx(0.544, abs=0.03)
+    assert with_wake - x_np > 0.06

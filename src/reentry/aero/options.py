@@ -37,7 +37,9 @@ class PotentialOptions:
     max_aspect_ratio: panels with (longest edge)² / area above it are slivers whose μ is the mean of
     their neighbours' instead of a collocation equation of their own; symmetry: solve a mesh that is
     mirror symmetric about y = 0 (and z = 0) by its even and odd parts (exactly symmetric solutions,
-    1/4 of the factorization per plane).
+    1/4 of the factorization per plane); jump_cut: neither the surface gradient nor a sliver's mean spans
+    two panels on either side of a jump of μ (a wake's attachment line on the body behind a wing root, a
+    thin part of the body; see :class:`~.potential.PotentialSolver`).
     """
 
     compressibility: str = "prandtl_glauert"
@@ -50,6 +52,7 @@ class PotentialOptions:
     solve_panels: int = 0
     max_aspect_ratio: float = 200.0
     symmetry: bool = True
+    jump_cut: bool = True
 
     def __post_init__(self) -> None:
         if self.compressibility not in COMPRESSIBILITY:

@@ -214,15 +214,15 @@ class PotentialSolver:
     construction (``relatives`` as they were then), so that the doublets are those of a construction
     with ``sideslip`` on, whichever part is asked for first.
 
-    ``jump_cut`` (default: the options' ``jump_cut`` field where they have one, else off): neither the
+    ``jump_cut`` (default: the options' ``jump_cut``, on): neither the
     surface gradient nor a sliver's mean spans two panels on either side of a jump of μ — across the
     line where a wake meets the body behind a wing root, or through a thin part of the body
     (:func:`reentry.aero.panel_kernels._cut_pairs`). On the hypersonic_xv union meshes the fuselage
     fragments behind the wing root otherwise difference μ across the wake's strength over millimetres
     (C_p of −1e2 to −2e3 there; L/q at α = 8° of −0.8 to 4.7 m² over 12 sampled vehicles, 1.8 to 5.1
-    with it). Off by default while tests/validation/test_tsuchiya_hypersonic_xv_stability.py keeps the
-    neutral points measured without it (Mach 0.3: 61.1 %, 50 % without the base wake; 63.7 %, 54.4 %
-    with it, where a fuselage fragment behind the wing-root trailing edge carried C_p = −417 at α = 8°)."""
+    with it). The Mach 0.3 neutral points of tests/validation/test_tsuchiya_hypersonic_xv_stability.py:
+    61.1 % with the base wake, 50 % without it before the cut; 63.7 % and 54.4 % with it (a fuselage
+    fragment behind the wing-root trailing edge had carried C_p = −417 at α = 8°)."""
 
     def __init__(
         self,
@@ -235,8 +235,8 @@ class PotentialSolver:
         jump_cut: bool | None = None,
     ) -> None:
         self.options = options or PotentialOptions()
-        if jump_cut is None:  # an options field of that name where the options have one
-            jump_cut = bool(getattr(self.options, "jump_cut", False))
+        if jump_cut is None:
+            jump_cut = self.options.jump_cut
         self.jump_cut = jump_cut
         if np.any(mesh.areas <= 0.0):
             raise MeshError(f"{int(np.sum(mesh.areas <= 0.0))} panels have zero area; repair the mesh first")
