@@ -12,7 +12,8 @@ from reentry.guidance import ConstantAttitude, DragTracking, LateralLogic, Sched
 from reentry.guidance.laws import DragTrackingState, LateralState
 from reentry.planet import EARTH
 from reentry.trajectory import ConstantAero, FlightState, TableAero, VehicleModel
-from reentry.trajectory.kernels import aero_pack, command, law_state, pack, system_pack
+from reentry.trajectory.kernels import command, law_state
+from reentry.trajectory.packing import aero_pack, pack, system_pack
 
 AERO = TableAero(
     np.array([2.0, 10.0, 30.0]),

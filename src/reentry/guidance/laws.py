@@ -45,9 +45,8 @@ from reentry.trajectory.kernels import (
     LATERAL_NONE,
     LATERAL_ONE_SIDE,
     CompiledLaw,
-    aero_pack,
-    schedule_law,
 )
+from reentry.trajectory.packing import aero_pack, schedule_law
 
 FloatArray = NDArray[np.float64]
 

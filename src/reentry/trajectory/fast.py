@@ -44,20 +44,17 @@ from reentry.trajectory.events import STOP_REASONS, StopConditions, crossed, cro
 from reentry.trajectory.integrate import rk4_step_for
 from reentry.trajectory.kernels import (
     CompiledLaw,
-    aero_pack,
     air_data,
     borrowed,
     derivative_held,
     derivative_sc,
     law_command_at,
     law_state,
-    pack,
-    side_coefficient,
     state_trig,
-    system_pack,
 )
 from reentry.trajectory.kernels import gravity as _gravity  # noqa: F401  (tests check the copy)
 from reentry.trajectory.kernels import spherical_eom as _eom  # noqa: F401
+from reentry.trajectory.packing import aero_pack, pack, side_coefficient, system_pack
 from reentry.trajectory.result import Trajectory, build_trajectory
 from reentry.trajectory.state import Controls, EntryState
 from reentry.trajectory.system import FlightSystem
@@ -243,7 +240,7 @@ def table_error(atmosphere, table) -> tuple[float, float]:
 
 
 def compiled_inputs(vehicle, initial, law, planet, atmosphere, stop, dyn, tables=None):
-    """(y0, the flat pack of :func:`.kernels.pack`, stop limits) of the compiled path; TypeError when
+    """(y0, the flat pack of :func:`.packing.pack`, stop limits) of the compiled path; TypeError when
     the model is not one it handles. The pack is kept for the next call with the same vehicle, law,
     atmosphere and table objects (frozen: identity means the same numbers) and the same equations."""
     if vehicle.propulsion is not None:

@@ -8,11 +8,11 @@ capture latch and lateral logic); tests check each copy against its definition o
 (tests/trajectory/test_dynamics.py, tests/guidance/test_compiled_laws.py). This layer knows no law
 class: a law gives its :class:`CompiledLaw` through a ``compiled_law()`` method.
 
-The kernels take one flat float array ``d`` (:func:`pack`: planet and vehicle constants, the
+The kernels take one flat float array ``d`` (:func:`.packing.pack`: planet and vehicle constants, the
 tabulated atmosphere, the aerodynamic tables and the law, at offsets its header holds), a work array
 ``w`` (the law state frozen over a step and the new one, :func:`law_state`) and ``fac``, the (density,
 lift, drag) multipliers (Monte Carlo dispersions; 1 for a nominal flight). Parts: ``sysp``
-(:func:`system_pack`: μ, planet radius, J2, Ω, reference area, C_S, planar flag); the atmosphere
+(:func:`.packing.system_pack`: μ, planet radius, J2, Ω, reference area, C_S, planar flag); the atmosphere
 (h0 [m], dh [m], ln ρ, a on a uniform altitude grid); the aerodynamics (Mach axis, α axis [rad],
 C_L, C_D tables, bilinear, clamped at the edges).
 
@@ -436,14 +436,22 @@ def law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def law_command_at(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig):
-    """:func:`law_command` with the state's :func:`state_trig` given (the same numbers)"""
+def _scheduled(d, w, v, h, mach):
+    """(the law's offset in ``d``, the schedule's α and σ at the state): the start of every law's
+    command; the law state w[0:3] copied to w[3:6], where the command writes its new one"""
     o = int(d[LAW_AT])
     var, n = d[o + L_VAR], int(d[o + L_NP])
     x = v if var == 0.0 else (mach if var == 1.0 else h)
     p = o + L_DATA
     alpha0, bank0 = interp_near(x, d, p, p + n, n, w, H_SCHED, p + 2 * n)
     w[3], w[4], w[5] = w[0], w[1], w[2]
+    return o, alpha0, bank0
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def law_command_at(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig):
+    """:func:`law_command` with the state's :func:`state_trig` given (the same numbers)"""
+    o, alpha0, bank0 = _scheduled(d, w, v, h, mach)
     if d[o + L_KIND] == SCHEDULE:
         return alpha0, bank0
     alpha, ratio, on, sign = _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig)
@@ -455,12 +463,7 @@ def law_command_sc(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig):
     """(α, sin σ, cos σ) of :func:`law_command_at`: for drag tracking, whose bank is ± arccos of the
     commanded ratio ρ, cos σ = ρ and sin σ = ± √((1 − ρ)(1 + ρ)) without the arc cosine and its sine
     and cosine (the same to rounding; the adaptive path's stages, which fly the bank they command)"""
-    o = int(d[LAW_AT])
-    var, n = d[o + L_VAR], int(d[o + L_NP])
-    x = v if var == 0.0 else (mach if var == 1.0 else h)
-    p = o + L_DATA
-    alpha0, bank0 = interp_near(x, d, p, p + n, n, w, H_SCHED, p + 2 * n)
-    w[3], w[4], w[5] = w[0], w[1], w[2]
+    o, alpha0, bank0 = _scheduled(d, w, v, h, mach)
     if d[o + L_KIND] == SCHEDULE:
         return alpha0, math.sin(bank0), math.cos(bank0)
     alpha, ratio, on, sign = _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig)
@@ -533,33 +536,6 @@ def command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach):
     return out
 
 
-def pack(sysp, atm, aero, law: CompiledLaw) -> FloatArray:
-    """The flat pack ``D`` of a system block (:func:`system_pack`), atmosphere table, aero tables and
-    compiled law."""
-    h0, dh, log_rho, sound = atm
-    am, aa, cl, cd = aero
-    lm, la, lcl, lcd = law.aero
-    n_atm = log_rho.size
-    head = np.zeros(HEADER)
-    head[:7] = sysp
-    o_atm = HEADER
-    o_aero = o_atm + 2 * n_atm
-    o_law = o_aero + am.size + aa.size + 2 * cl.size
-    head[ATM_H0 : LAW_AT + 1] = (h0, dh, n_atm, o_atm, o_atm + n_atm, am.size, aa.size, o_aero, o_law)
-    same = all(
-        np.array_equal(np.asarray(x, float), np.asarray(y, float))
-        for x, y in zip(aero, law.aero, strict=True)
-    )
-    head[SAME_AERO] = 1.0 if same else 0.0
-    lh = np.zeros(L_DATA)
-    lh[:4] = (law.kind, law.variable, law.points.size, law.reference.shape[1])
-    lh[L_GAINS:L_NORMAL], lh[L_NORMAL:L_STATE0], lh[L_STATE0:L_NM] = law.gains, law.normal, law.state0
-    lh[L_NM], lh[L_NA] = lm.size, la.size
-    parts = [head, log_rho, sound, am, aa, cl.ravel(), cd.ravel(), lh, law.points, law.alpha, law.bank]
-    parts += [law.reference.ravel(), lm, la, lcl.ravel(), lcd.ravel()]
-    return np.ascontiguousarray(np.concatenate([np.asarray(x, float).ravel() for x in parts]))
-
-
 @njit(cache=True, error_model="numpy")
 def law_state(d):
     """The work array ``w`` of a flight (layout at :data:`W_SIZE`): the initial law state, no lookup."""
@@ -569,57 +545,3 @@ def law_state(d):
         w[i] = w[3 + i] = d[o + i]
     w[W_MACH] = w[W_ALPHA] = math.nan
     return w
-
-
-def aero_pack(aero) -> tuple:
-    """(Mach, α, C_L, C_D) tables of a TableAero or ConstantAero (two-point axes where degenerate);
-    TypeError for any other aerodynamic model."""
-    cl_const = getattr(aero, "CL", None)
-    if np.ndim(cl_const) == 0 and cl_const is not None and not hasattr(aero, "mach"):
-        return (
-            np.array([0.0, 100.0]),
-            np.array([-np.pi, np.pi]),
-            np.full((2, 2), float(aero.CL)),
-            np.full((2, 2), float(aero.CD)),
-        )
-    if not all(hasattr(aero, k) for k in ("mach", "alpha", "CL", "CD")):
-        raise TypeError("the compiled path takes ConstantAero or TableAero aerodynamics")
-    m, a = np.asarray(aero.mach, float), np.asarray(aero.alpha, float)
-    cl = np.asarray(aero.CL, float).reshape(m.size, a.size)
-    cd = np.asarray(aero.CD, float).reshape(m.size, a.size)
-    if m.size < 2:
-        m, cl, cd = np.array([m[0], m[0] + 1.0]), np.repeat(cl, 2, 0), np.repeat(cd, 2, 0)
-    if a.size < 2:
-        a, cl, cd = np.array([a[0], a[0] + 1.0]), np.repeat(cl, 2, 1), np.repeat(cd, 2, 1)
-    return m, a, np.ascontiguousarray(cl), np.ascontiguousarray(cd)
-
-
-def side_coefficient(aero) -> float:
-    """C_S of a constant model (a table has none)."""
-    return float(getattr(aero, "CS", 0.0)) if not hasattr(aero, "mach") else 0.0
-
-
-def system_pack(mu, radius, j2, omega, reference_area, cs, planar) -> FloatArray:
-    """``sysp`` of the module docstring."""
-    return np.array([mu, radius, j2, omega, reference_area, cs, 1.0 if planar else 0.0])
-
-
-def schedule_law(variable: str, points, alpha, bank=None) -> CompiledLaw:
-    """The :class:`CompiledLaw` of a piecewise-linear α, σ schedule (one point: held constant)."""
-    code = {"speed": 0, "mach": 1, "altitude": 2}[variable]
-    pts = np.atleast_1d(np.asarray(points, float))
-    al = np.atleast_1d(np.asarray(alpha, float))
-    bk = np.zeros_like(al) if bank is None else np.atleast_1d(np.asarray(bank, float))
-    if pts.size == 1:
-        pts, al, bk = np.array([pts[0], pts[0] + 1.0]), np.repeat(al, 2), np.repeat(bk, 2)
-    dummy = np.zeros((3, 2))
-    dummy[0] = (0.0, 1.0)
-    return CompiledLaw(
-        SCHEDULE, code, pts, al, bk, dummy, np.zeros(13), np.zeros(3), aero_pack_dummy(),
-        np.array([0.0, 1.0, 0.0]),
-    )  # fmt: skip
-
-
-def aero_pack_dummy() -> tuple:
-    """a constant zero table: the aero of a law that needs none"""
-    return np.array([0.0, 1.0]), np.array([0.0, 1.0]), np.zeros((2, 2)), np.zeros((2, 2))
