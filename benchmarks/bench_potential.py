@@ -8,9 +8,9 @@ previous algorithm (the full system, ``symmetry=False``, and four factorizations
 
 Part 2, every shipped vehicle's default file as ``reentry aero FILE --mach 0.5`` runs it, in a fresh
 process each (target < 10 s, no panel-limit error), wall and CPU seconds, beside the same command with
-Göthert's four interpolation nodes (as before the point query solved Mach 0.5's own β); for the glider also
-the previous algorithm in the same run (the meshes above 12,000 panels were refused by it). Timings on a loaded
-machine are inflated: compare the ratios, and CPU seconds over wall seconds.
+Göthert's four interpolation nodes (as before the point query solved Mach 0.5's own β); for the glider
+also the previous algorithm in the same run (the meshes above 12,000 panels were refused by it). Timings
+on a loaded machine are inflated: compare the ratios, and CPU seconds over wall seconds.
 
 Part 3 (``--split FILE ...``): where the seconds of ``reentry aero FILE --mach 0.5`` go, in a fresh
 process each: imports (with numba's cache loads), influence rows (with the wake's Kutta terms), LU
