@@ -133,12 +133,7 @@ def transition_length(
         # enthalpy: isentropic from p0' down to that pressure
         mf = np.maximum(m, 1.0001)
         p_ratio = 1.0 + 2.0 * gamma / (gamma + 1.0) * (mn**2 - 1.0)
-        pitot = (
-            (((gamma + 1.0) ** 2 * mf**2) / (4.0 * gamma * mf**2 - 2.0 * (gamma - 1.0)))
-            ** (gamma / (gamma - 1.0))
-            * (1.0 - gamma + 2.0 * gamma * mf**2)
-            / (gamma + 1.0)
-        )
+        pitot = gas.pitot_pressure_ratio(mf, gamma)
         cp = gamma / (gamma - 1.0) * AIR_GAS_CONSTANT
         total = t + 0.5 * v**2 / cp
         t1 = total * np.minimum(p_ratio / pitot, 1.0) ** ((gamma - 1.0) / gamma)
