@@ -17,7 +17,7 @@ lift, drag) multipliers (Monte Carlo dispersions; 1 for a nominal flight). Parts
 C_L, C_D tables, bilinear, clamped at the edges).
 
 The hot callers compute a state's sines and cosines once (:func:`state_trig`) and pass them to the law
-(:func:`law_command_at`) and the equations (:func:`derivative_at`, with :func:`unpowered_eom`, the
+(:func:`law_command_at`) and the equations (:func:`derivative_sc`, with :func:`unpowered_eom_sc`, the
 compiled path's thrust-free form of :func:`spherical_eom`): the same numbers as the plain forms. The
 ``_sc`` forms take or give the bank by its sine and cosine: the RK4 stages of a step hold one bank
 (found once per step, the same numbers), and the adaptive stages fly drag tracking's σ = ± arccos ρ as
@@ -266,19 +266,10 @@ def _spherical_eom_sc(y, trig, lift, drag, side, axial, normal, mdot, sb, cb, g_
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def unpowered_eom(y, lift, drag, side, alpha, bank, g_r, g_n, omega, trig, out):
-    """:func:`spherical_eom` without thrust or mass flow, the state's sines and cosines given
-    (:func:`state_trig`): the same numbers without sin α, cos α (the thrust terms are zeros there, kept as
-    0·α so that a NaN or infinite α still makes the derivative NaN, as there)"""
-    zero = 0.0 * alpha
-    _spherical_eom_sc(y, trig, lift, drag, side, zero, zero, 0.0, math.sin(bank), math.cos(bank), g_r, g_n,
-                      omega, out)  # fmt: skip
-
-
-@njit(cache=True, inline="always", error_model="numpy")
 def unpowered_eom_sc(y, lift, drag, side, alpha, sb, cb, g_r, g_n, omega, trig, out):
-    """:func:`unpowered_eom` with the bank angle's sine and cosine given (the RK4 stages of a step hold
-    the bank: its sine and cosine are found once per step, the same numbers)"""
+    """:func:`spherical_eom` without thrust or mass flow, the state's sines and cosines (:func:`state_trig`)
+    and the bank angle's given: the same numbers without sin α, cos α (the thrust terms are zeros there,
+    kept as 0·α so that a NaN or infinite α still makes the derivative NaN, as there)"""
     zero = 0.0 * alpha
     _spherical_eom_sc(y, trig, lift, drag, side, zero, zero, 0.0, sb, cb, g_r, g_n, omega, out)
 
@@ -319,30 +310,19 @@ def air_data(y, d, fac):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def derivative(y, r, lat, v, m, rho, mach, alpha, bank, d, w, fac, out):
-    """dy/dt of (α, σ) held at a state of known air data, into out; returns the (lift, drag, side)
-    specific forces [m/s²] (:meth:`.system.FlightSystem.forces` for table or constant aerodynamics).
-    Where the law has just looked up the same tables at this Mach number and α, its C_L, C_D are used."""
-    trig = state_trig(y[4], y[5], lat) if d[PLANAR] == 0.0 else (0.0, 1.0, 1.0, 0.0, 0.0, 1.0)
-    return derivative_at(y, r, v, m, rho, mach, alpha, bank, d, w, fac, trig, out)
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def derivative_at(y, r, v, m, rho, mach, alpha, bank, d, w, fac, trig, out):
-    """:func:`derivative` with the state's :func:`state_trig` given"""
-    return derivative_sc(y, r, v, m, rho, mach, alpha, math.sin(bank), math.cos(bank), d, w, fac, trig, out)
-
-
-@njit(cache=True, inline="always", error_model="numpy")
 def derivative_held(y, r, lat, v, m, rho, mach, alpha, sb, cb, d, w, fac, out):
-    """:func:`derivative` with the bank angle's sine and cosine given (an RK4 stage, the bank held)"""
+    """:func:`derivative_sc` with the state's :func:`state_trig` computed here (an RK4 stage, the bank
+    held by its sine and cosine)"""
     trig = state_trig(y[4], y[5], lat) if d[PLANAR] == 0.0 else (0.0, 1.0, 1.0, 0.0, 0.0, 1.0)
     return derivative_sc(y, r, v, m, rho, mach, alpha, sb, cb, d, w, fac, trig, out)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
 def derivative_sc(y, r, v, m, rho, mach, alpha, sb, cb, d, w, fac, trig, out):
-    """:func:`derivative_at` with the bank angle's sine and cosine given"""
+    """dy/dt of (α, σ) held at a state of known air data, the state's :func:`state_trig` and the bank's
+    sine and cosine given, into out; returns the (lift, drag, side) specific forces [m/s²]
+    (:meth:`.system.FlightSystem.forces` for table or constant aerodynamics). Where the law has just
+    looked up the same tables at this Mach number and α, its C_L, C_D are used."""
     qs_m = 0.5 * rho * v * v * d[S_REF] / m
     if d[SAME_AERO] != 0.0 and mach == w[W_MACH] and alpha == w[W_ALPHA]:
         cl, cd = w[W_CL], w[W_CD]
