@@ -91,3 +91,12 @@ def test_a_point_query_solves_goethert_at_exactly_the_asked_mach_numbers():
     # off the nodes (Mach 0.5, the loop's last) the two differ: the tolerance above is not vacuous
     assert np.abs(a.Cm - b.Cm).max() > 1e-5 * np.abs(a.Cm).max()
     gothert.clear_solver_cache()
+
+
+def test_bad_goethert_nodes_are_refused():
+    from reentry.aero.regimes import RegimeOptions
+    from reentry.errors import InputError
+
+    for nodes in ((), (0.8, 0.8), (0.0,), (1.2, 0.5)):
+        with pytest.raises(InputError, match="Göthert nodes"):
+            RegimeOptions(gothert_nodes=nodes)
