@@ -182,13 +182,16 @@ def test_single_objective_ga_with_004_settings_and_slsqp_refinement(tmp_path):
 
 
 def test_refinement_returns_a_feasible_design_when_slsqp_ends_outside():
-    """From this start SLSQP's end point (30 iterations) violates x₀ ≥ 0.5 by 5.4e-4 (measured); the
-    refinement returns the best feasible design it evaluated instead, near the optimum 0.04 at x₀ = 0.5."""
+    """Stopped after 2 iterations from this start, SLSQP's end point violates x₀ ≥ 0.5 by ~0.06 (x₀ 0.44,
+    measured; far outside, so that no machine's rounding puts it back inside); the refinement returns the
+    best feasible design it evaluated instead, near the optimum 0.04 at x₀ = 0.5."""
     study = sphere_study()
-    refined, res = refine(study, (0.545, 0.3593, 0.2461, 0.2104))
+    start = (0.6, 0.0, 0.0, 0.0)
+    refined, res = refine(study, start, max_iterations=2)
     end = study.evaluate(tuple(study.lower + np.clip(res.x, 0.0, 1.0) * (study.upper - study.lower)))
-    assert not end.feasible  # the case this test is about: SLSQP ended outside
+    assert not end.feasible and end.x[0] < 0.5 - 1e-2  # the case this test is about: SLSQP ended outside
     assert refined.feasible and refined.x[0] >= 0.5
+    assert refined.objectives[0] < study.evaluate(start).objectives[0]
     assert refined.objectives[0] == pytest.approx(0.04, abs=2e-3)
 
 

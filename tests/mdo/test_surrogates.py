@@ -43,6 +43,14 @@ def test_gaussian_surface_of_an_analytic_function_held_out_nmse():
     assert nmse(narrow(test), analytic(test)) > nmse(rs(test), analytic(test))
 
 
+def _rounding(rs):
+    """The rounding of eq. 2's sum: its terms are w_i φ_i with φ ≤ 1, and the weights of an
+    interpolating Gaussian fit are large and of both signs (Σ|w| ~ 3-4e4 for the surfaces below), so two
+    summation orders (numpy's SIMD widths differ between machines, CasADi's is its own) agree to a few ε
+    Σ|w|, not to ε of the value (measured: 1.4-4.5e-12 apart on an AVX-512 machine)."""
+    return 8.0 * np.finfo(float).eps * float(np.abs(rs.weights).sum())
+
+
 def _gaussian_sum(rs, p):
     """Eq. 2 written out from the surface's fields, one centre at a time."""
     beta = rs.widths
@@ -62,12 +70,12 @@ def test_surface_is_eq2_with_its_own_weights(offset):
     # the weights solve K w = y − f₀ (an interpolant through every sample)
     np.testing.assert_allclose(rs(s), y, rtol=0, atol=1e-8 * np.ptp(y))
     test = np.random.default_rng(6).uniform(lo, hi, (50, 3))
-    np.testing.assert_allclose(rs(test), _gaussian_sum(rs, test), rtol=0, atol=1e-12 * np.ptp(y))
+    np.testing.assert_allclose(rs(test), _gaussian_sum(rs, test), rtol=0, atol=_rounding(rs))
     # evaluate on separate inputs: the same numbers as the call, broadcast over array shapes
     np.testing.assert_array_equal(rs.evaluate(tuple(test.T)), rs(test))
     grid = rs.evaluate((test[:5, 0][:, None], test[:4, 1][None, :], 25.0))
     assert grid.shape == (5, 4)
-    assert grid[2, 3] == pytest.approx(float(rs([test[2, 0], test[3, 1], 25.0])), abs=1e-12)
+    assert grid[2, 3] == pytest.approx(float(rs([test[2, 0], test[3, 1], 25.0])), abs=_rounding(rs))
     assert np.ndim(rs(test[0])) == 0
 
 
@@ -80,7 +88,7 @@ def test_surface_evaluates_on_casadi_symbols():
         f = ca.Function("f", [ca.vertcat(*p)], [rs.evaluate(p, xp=ca)])
         test = np.random.default_rng(3).uniform(lo, hi, (40, 5))
         got = np.array([float(f(row)) for row in test])
-        np.testing.assert_allclose(got, rs(test), rtol=0, atol=1e-12 * max(1.0, np.max(np.abs(got))))
+        np.testing.assert_allclose(got, rs(test), rtol=0, atol=_rounding(rs))
         # and a derivative an NLP would take: CasADi's gradient against a central difference
         g = ca.Function("g", [ca.vertcat(*p)], [ca.gradient(rs.evaluate(p, xp=ca), ca.vertcat(*p))])
         h = 1e-4 * np.eye(5)
@@ -89,7 +97,7 @@ def test_surface_evaluates_on_casadi_symbols():
     # mixed numbers and symbols
     x = ca.SX.sym("x")
     one = ca.Function("one", [x], [rs.evaluate([0.2, x, 0.4, 0.5, 0.6], xp=ca)])
-    assert float(one(0.3)) == pytest.approx(float(rs([0.2, 0.3, 0.4, 0.5, 0.6])), abs=1e-12)
+    assert float(one(0.3)) == pytest.approx(float(rs([0.2, 0.3, 0.4, 0.5, 0.6])), abs=_rounding(rs))
 
 
 def test_surface_pickles_and_round_trips_a_dict():
