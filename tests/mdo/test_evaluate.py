@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import json
 import pickle
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -117,7 +115,7 @@ def test_explicit_nose_radius_conflicting_with_the_geometry_is_refused():
         vehicle_from_mesh("c", "cone", {}, v.mesh, sharp, 400.0).require_nose_radius()
 
 
-def test_set_nose_radius_on_the_command_line(tmp_path):
+def test_set_nose_radius_on_the_command_line(tmp_path, capsys):
     path = tmp_path / "probe.toml"
     path.write_text(
         """
@@ -150,22 +148,16 @@ cells_per_layer = 6
 """
     )
 
-    def run(*extra):
-        out = subprocess.run(
-            [sys.executable, "-m", "reentry.cli.main", "heating", str(path), "--json", *extra],
-            capture_output=True,
-            text=True,
-            check=True,
-        )
-        return json.loads(out.stdout)
+    from reentry.cli.main import main
+
+    def run(*extra):  # in-process: the command's options and output, not the process, are tested here
+        assert main(["heating", str(path), "--json", *extra]) == 0
+        return json.loads(capsys.readouterr().out)
 
     base, big = run(), run("--set", "nose_radius_m=0.6")
     q0, q1 = (s["peak_stagnation_cold_wall_heat_flux_W_m2"] for s in (base, big))
     assert q1 / q0 == pytest.approx(np.sqrt(0.5), rel=0.05)
     assert big["tps_mass_kg"] != pytest.approx(base["tps_mass_kg"], rel=1e-3)
-    bad = subprocess.run(
-        [sys.executable, "-m", "reentry.cli.main", "heating", str(path), "--set", "nose_radius_m=-1"],
-        capture_output=True,
-        text=True,
-    )
-    assert bad.returncode == 2 and "nose_radius_m" in bad.stderr and len(bad.stderr.strip().splitlines()) == 1
+    assert main(["heating", str(path), "--set", "nose_radius_m=-1"]) == 2
+    err = capsys.readouterr().err
+    assert "nose_radius_m" in err and len(err.strip().splitlines()) == 1

@@ -114,16 +114,19 @@ def _records(path: Path) -> int:
         return 0
 
 
-def test_kill_and_resume_gives_the_uninterrupted_front(tmp_path):
-    whole = _run([], tmp_path / "whole")
-    out, err = whole.communicate(timeout=300)
-    assert whole.returncode == 0, err
-    ref = json.loads(out)
+def test_kill_and_resume_gives_the_uninterrupted_front(tmp_path, capsys):
+    # the uninterrupted reference run in-process, the killed and resumed ones as processes; all without
+    # the HTML report (3.5 CPU-s a run; test_results_command_summarizes_a_run checks it)
+    from reentry.cli.main import main
+
+    whole = ["optimize", str(PROBE), "-o", str(tmp_path / "whole"), "--quiet", "--json", "--no-report"]
+    assert main(whole) == 0
+    ref = json.loads(capsys.readouterr().out)
     # on a loaded machine this test process may be descheduled long enough for the run to finish before
     # the kill arrives: such a try says nothing about resuming, so the kill is tried again (three times)
     for attempt in range(3):
         folder = tmp_path / f"killed{attempt}"
-        killed = _run([], folder)
+        killed = _run(["--no-report"], folder)
         deadline = time.time() + 240
         record = folder / "run.sqlite"
         while _records(record) < 10 and time.time() < deadline and killed.poll() is None:
@@ -134,14 +137,14 @@ def test_kill_and_resume_gives_the_uninterrupted_front(tmp_path):
         if done < ref["evaluations"]:
             break
     assert 0 < done < ref["evaluations"], "the kill must land mid-run"
-    resumed = _run(["--resume"], folder)
+    resumed = _run(["--resume", "--no-report"], folder)
     out, err = resumed.communicate(timeout=300)
     assert resumed.returncode == 0, err
     again = json.loads(out)
     assert again["computed"] == ref["evaluations"] - done  # nothing recorded is evaluated twice
     assert again["evaluations"] == ref["evaluations"] and again["front"] == ref["front"]
     # a resumed run of another study is refused, not mixed with stale records
-    other = _run(["--resume", "--seed", "99"], folder)
+    other = _run(["--resume", "--seed", "99", "--no-report"], folder)
     _, err = other.communicate(timeout=120)
     assert other.returncode == 2 and "records another run" in err and len(err.strip().splitlines()) == 1
 
@@ -195,23 +198,20 @@ def test_refinement_returns_a_feasible_design_when_slsqp_ends_outside():
     assert refined.objectives[0] == pytest.approx(0.04, abs=2e-3)
 
 
-def test_results_command_summarizes_a_run(tmp_path):
-    proc = _run(["--budget-evals", "8"], tmp_path)
-    out, err = proc.communicate(timeout=300)
-    assert proc.returncode == 0, err
-    summary = json.loads(out)
+def test_results_command_summarizes_a_run(tmp_path, capsys):
+    """In-process (the commands' outputs are tested here; the kill test above runs them as processes)."""
+    from reentry.cli.main import main
+
+    args = ["optimize", str(PROBE), "-o", str(tmp_path), "--quiet", "--json", "--budget-evals", "8"]
+    assert main(args) == 0
+    summary = json.loads(capsys.readouterr().out)
     assert summary["evaluations"] == 8 and os.path.isfile(summary["files"]["front_csv"])
     page = Path(summary["files"]["report_html"]).read_text()
     # one self-contained page: the front and, per pick, its three-view and mass table, images inline
     assert page.count("data:image/png;base64,") >= 3 and "mass [kg]" in page
     assert "A: minimum peak_heat_flux_W_m2" in page
-    res = subprocess.run(
-        [sys.executable, "-m", "reentry.cli.main", "results", str(tmp_path / "run.sqlite"), "--json"],
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    again = json.loads(res.stdout)
+    assert main(["results", str(tmp_path / "run.sqlite"), "--json"]) == 0
+    again = json.loads(capsys.readouterr().out)
     assert again["evaluations"] == 8 and again["front"] == summary["front"]
 
 
