@@ -67,6 +67,24 @@ def test_trajopt_infeasible_reports_violations(tmp_path, capsys):
     assert "reintegration" not in s
 
 
+def test_mesh_refinement_of_the_last_solve_is_run_and_reported(tmp_path, capsys):
+    """``refine_tolerance``: the last solve's intervals re-integrated one by one and the ones that miss
+    split, the problem solved again on the finer mesh; the passes (intervals, largest error) in the
+    summary, the solution on the refined mesh (20 intervals over ~3000 s: errors of ~6e-2, split)."""
+    case = case_with(
+        tmp_path,
+        "intervals = 20\ncontinuation = [1.3]\nmax_iterations = 1000\nrefine_tolerance = 1e-3\n"
+        "refine_passes = 2\n",
+    )
+    assert main(["trajopt", str(case), "--json"]) == 0
+    s = json.loads(capsys.readouterr().out)
+    (first, second) = s["refinement"]
+    assert first["intervals"] == 20 and first["largest_error"] > 1e-3
+    assert second["intervals"] > 20 and second["largest_error"] < first["largest_error"]
+    assert s["phases"]["entry"]["points"] == 2 * second["intervals"] + 1  # HS: nodes and midpoints
+    assert s["success"] and "reintegration" in s
+
+
 def test_trajopt_refuses_bad_nodes(tmp_path, capsys):
     case = case_with(tmp_path, "intervals = 20\n")
     assert main(["trajopt", str(case), "--nodes", "1"]) == 2
@@ -75,9 +93,10 @@ def test_trajopt_refuses_bad_nodes(tmp_path, capsys):
 
 @pytest.mark.slow
 def test_003_max_crossrange_example_converges_and_reintegrates():
-    """The example as it is (150 intervals, continuation 1.3 / 1.1 / 1.0): every solve converges, the
-    optimum beats the drag-tracking crossrange it started from (3417.5 km against 2272.3 km when
-    written), and the simulator flying its controls ends within 0.1 % of the range of its end point."""
+    """The example as it is (150 intervals, continuation 1.3 / 1.1 / 1.0, the last solve's mesh
+    refined): every solve converges, the optimum beats the drag-tracking crossrange it started from
+    (3417.4 km against 2272.3 km when written), and the simulator flying its controls ends within
+    0.1 % of the range of its end point (0.054 %; 19 % on the unrefined 150-interval mesh)."""
     from reentry.cases.trajopt import run_trajopt
     from reentry.cli.common import load
 
@@ -86,6 +105,7 @@ def test_003_max_crossrange_example_converges_and_reintegrates():
     assert run.result.success, run.result.message
     assert abs(run.optimal_crossrange) > 1.3 * abs(run.guided_crossrange)
     assert run.reintegration.relative_defect < 1e-3
+    assert run.refinement and run.refinement[0][0] == 150 and run.refinement[-1][0] > 150
     ph = run.result.phase("entry")
     assert ph.outputs["heat_flux_ratio"].max() <= 1.0 + 1e-6
     assert ph.outputs["load_factor"].max() <= 1.1 + 1e-6

@@ -22,6 +22,7 @@ from reentry.mdo.chain import corridor_of
 from reentry.mdo.collocation import CollocationResult, SolverOptions, solve
 from reentry.mdo.collocation.entry import EntryLimits, entry_problem
 from reentry.mdo.collocation.models import guess_from_solution
+from reentry.mdo.collocation.refine import refine
 from reentry.mdo.collocation.reintegrate import Reintegration, reintegrate
 from reentry.planet import downrange_crossrange
 from reentry.thermal.materials import material
@@ -37,7 +38,8 @@ class TrajoptRun:
     comparison figures (crossrange [m] of both at the terminal speed); ``heat_flux_limit``: the
     radiative-equilibrium flux of the temperature limit; ``heat_flux_boundary``: the corridor's allowed
     flux over speed when that is the limit flown; ``continuation``: (factor, success, iterations) per
-    solve."""
+    solve; ``refinement``: (intervals, largest interval error) per solve of the last step's mesh
+    refinement (empty without one)."""
 
     result: CollocationResult
     reintegration: Reintegration | None
@@ -47,6 +49,7 @@ class TrajoptRun:
     heat_flux_limit: float | None
     heat_flux_boundary: tuple | None = None
     continuation: tuple[tuple[float, bool, int], ...] = ()
+    refinement: tuple[tuple[int, float], ...] = ()
 
 
 def heat_flux_limit(temperature: float, emissivity: float) -> float:
@@ -137,7 +140,7 @@ def run_trajopt(
         lim = replace(lim, glide_ceiling=glide)
     method = TRANSCRIPTIONS[transcription or spec.transcription]
     opts = SolverOptions(method, max_iterations=spec.max_iterations, print_level=print_level)
-    guess, steps = guided, []
+    guess, steps, passes = guided, [], ()
     n_final = intervals or spec.intervals
     n_relaxed = spec.continuation_intervals or max(n_final // 2, min(n_final, 20))
     for k, factor in enumerate(spec.continuation):
@@ -146,7 +149,12 @@ def run_trajopt(
             fi.model, fi.initial, fi.planet, fi.atmosphere, vehicle.nose_radius, lim.relaxed(factor), guess,
             spec.objective, n, fi.options.gravity, fi.options.rotation,
         )  # fmt: skip
-        result = solve(problem, opts)
+        last = k == len(spec.continuation) - 1
+        if last and spec.refine_tolerance is not None:
+            ref = refine(problem, opts, spec.refine_tolerance, spec.refine_passes)
+            result, passes = ref.result, tuple((n[0], worst) for n, worst in ref.passes)
+        else:
+            result = solve(problem, opts)
         steps.append((factor, result.success, result.iterations))
         if result.success:
             guess = guess_from_solution(result.phase("entry"))
@@ -164,5 +172,5 @@ def run_trajopt(
         fi.planet.radius,
     )  # fmt: skip
     return TrajoptRun(
-        result, rei, guided, float(guided.crossrange[i]), float(cr), q_max, boundary, tuple(steps)
+        result, rei, guided, float(guided.crossrange[i]), float(cr), q_max, boundary, tuple(steps), passes
     )

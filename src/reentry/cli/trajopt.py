@@ -40,6 +40,7 @@ def _summary(run) -> dict:
         "corridor boundary" if run.heat_flux_boundary is not None else "radiative equilibrium"
     )
     s["continuation"] = [{"factor": f, "success": ok, "iterations": it} for f, ok, it in run.continuation]
+    s["refinement"] = [{"intervals": n, "largest_error": e} for n, e in run.refinement]
     if run.reintegration is not None:
         r = run.reintegration
         s["reintegration"] = {

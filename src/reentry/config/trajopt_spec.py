@@ -52,6 +52,15 @@ class TrajoptSpec(_Model):
     continuation_intervals: int | None = Field(
         None, ge=2, le=10_000, description="mesh intervals of the relaxed solves (default: half of intervals)"
     )
+    refine_tolerance: float | None = Field(
+        None,
+        gt=0.0,
+        le=1.0,
+        description="mesh refinement of the last solve: intervals whose re-integration misses by more than "
+        "this (relative to each state's magnitude) are split and the problem solved again (none: no "
+        "refinement)",
+    )
+    refine_passes: int = Field(4, ge=1, le=20, description="solves of the mesh refinement, at most")
     continuation: list[Annotated[float, Field(gt=0.0, le=10.0)]] = Field(
         [1.3, 1.1, 1.0],
         min_length=1,
