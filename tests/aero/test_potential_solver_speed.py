@@ -87,10 +87,11 @@ def _lift_drag_moment(sums, conditions, reference):
 
 
 def test_gothert_coefficients_match_double_precision_solves(monkeypatch):
-    """A coarse XV (2,760 panels, sliver rows that change with β): the fast path (single-precision LU of
+    """A coarse XV (1,890 panels; 5, 22 and 37 corrected sliver rows in the three compressed bodies, measured;
+    0.5 m panels, 2,760, cost 1.2x more for the same check): the fast path (single-precision LU of
     the first body, mixed-precision block GMRES with the corrected preconditioner for the others) against
     a double-precision LU solve of every body's reduced systems."""
-    mesh = build_family("hypersonic_xv", {"panel_size_m": 0.5, "wing_resolution": 6})
+    mesh = build_family("hypersonic_xv", {"panel_size_m": 1.0, "wing_resolution": 4})
     options = PotentialOptions(compressibility="gothert", base_tags=("base",))
     conditions = FlightConditions.grid(
         [0.3, 0.5, 0.85], np.radians([0.0, 6.0, 12.0]), np.radians([0.0, 3.0]), np.nan
@@ -194,7 +195,7 @@ def test_sideslip_asked_later_gives_the_solve_with_both_parts_at_once():
     the progress bar's factorizations do, a cached body asked again) gives the coefficients of the
     construction that solves both parts at once, to 1e-12: the odd part is built again with the same
     preconditioner and start. On the coarse XV, whose compressed bodies change their sliver rows."""
-    mesh = build_family("hypersonic_xv", {"panel_size_m": 0.5, "wing_resolution": 6})
+    mesh = build_family("hypersonic_xv", {"panel_size_m": 1.0, "wing_resolution": 4})
     options = PotentialOptions(compressibility="gothert", base_tags=("base",))
     gothert.clear_solver_cache()
     reference = gothert.GothertModel(mesh, options)

@@ -3,10 +3,12 @@ with one line on stderr (exit 2) — never a traceback, an internal error, or a 
 
 from __future__ import annotations
 
+import functools
 import random
 import sys
 from pathlib import Path
 
+import reentry.cli.main as cli
 from reentry.cli.main import main
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -16,7 +18,10 @@ EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").rglob("*.to
 RUNS = 2000
 
 
-def test_fuzzed_example_files_through_check(tmp_path, capsys):
+def test_fuzzed_example_files_through_check(tmp_path, capsys, monkeypatch):
+    # one parser for the 2,000 runs: building it (16 subparsers, gettext look-ups) was half of this test's
+    # 10 CPU-s, and it is the same parser for every input; parsing and the command run as in main
+    monkeypatch.setattr(cli, "_parser", functools.cache(cli._parser))
     rng = random.Random(20261217)
     texts = [p.read_text() for p in EXAMPLES]
     assert len(texts) >= 20

@@ -13,13 +13,15 @@ from reentry.errors import InputError, MeshError, ParameterError
 from reentry.geometry import FAMILIES, build_family
 
 VEHICLES = ("glider", "hypersonic_xv", "starship", "space_rescue", "launcher")
-# coarse resolution keeps 200 samples per family fast; topology does not depend on it
+# coarse resolution keeps 200 samples per family fast; topology does not depend on it (the resolutions
+# are the bounds' minima where a family has them: the same samples are refused as at 0.3 m / 32 panels
+# around / 6 per chord, measured; 15 CPU-s for the five families instead of 21)
 COARSE = {
     "glider": {"panel_size_m": 0.35},
-    "hypersonic_xv": {"panel_size_m": 0.3, "wing_resolution": 6},
-    "starship": {"n_theta": 32, "fin_resolution": 6},
-    "space_rescue": {"panel_size_m": 0.35, "fin_resolution": 6},
-    "launcher": {"n_theta": 24, "fin_resolution": 6},
+    "hypersonic_xv": {"panel_size_m": 0.6, "wing_resolution": 4},
+    "starship": {"n_theta": 16, "fin_resolution": 4},
+    "space_rescue": {"panel_size_m": 0.6, "fin_resolution": 4},
+    "launcher": {"n_theta": 16, "fin_resolution": 4},
 }
 
 
