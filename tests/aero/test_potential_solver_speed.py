@@ -190,32 +190,37 @@ def _close(a, b, rtol=1e-12):
     return np.abs(a - b).max() <= rtol * np.abs(b).max()
 
 
+NODES = (1.0, 0.8, 0.6)  # β of the bodies: Mach 0, 0.6 and 0.8 (the conditions go to Mach 0.6)
+
+
 def test_sideslip_asked_later_gives_the_solve_with_both_parts_at_once():
     """Every order of requests (β = 0 first, sideslip first, the solvers built before any condition as
     the progress bar's factorizations do, a cached body asked again) gives the coefficients of the
     construction that solves both parts at once, to 1e-12: the odd part is built again with the same
-    preconditioner and start. On the coarse XV, whose compressed bodies change their sliver rows."""
+    preconditioner and start. On the coarse XV, whose compressed bodies change their sliver rows; three
+    Göthert bodies of the default four (the factorized one, a GMRES one started from it, one started from
+    the mix of two: each way a body is solved; 3/4 of the CPU)."""
     mesh = build_family("hypersonic_xv", {"panel_size_m": 1.0, "wing_resolution": 4})
     options = PotentialOptions(compressibility="gothert", base_tags=("base",))
     gothert.clear_solver_cache()
-    reference = gothert.GothertModel(mesh, options)
+    reference = gothert.GothertModel(mesh, options, NODES)
     for beta in reference.nodes:
         reference.solver(beta, sideslip=True)  # both parts at construction
     full = _sums(reference, SIDESLIP, mesh)
     full_zero = _sums(reference, ZERO_SIDESLIP, mesh)
     gothert.clear_solver_cache()
-    later = gothert.GothertModel(mesh, options)
+    later = gothert.GothertModel(mesh, options, NODES)
     zero = _sums(later, ZERO_SIDESLIP, mesh)
     assert all(later.solver(b)._pending for b in later.nodes)
     assert _close(zero, full_zero) and _close(_sums(later, SIDESLIP, mesh), full)
     gothert.clear_solver_cache()
-    first = gothert.GothertModel(mesh, options)
+    first = gothert.GothertModel(mesh, options, NODES)
     assert _close(_sums(first, SIDESLIP, mesh), full) and _close(_sums(first, ZERO_SIDESLIP, mesh), full_zero)
     gothert.clear_solver_cache()
-    built = gothert.GothertModel(mesh, options)
+    built = gothert.GothertModel(mesh, options, NODES)
     for beta in built.nodes:
         built.solver(beta)  # before the conditions are known
-    again = gothert.GothertModel(mesh, options)  # another model of the same mesh: the cached bodies
+    again = gothert.GothertModel(mesh, options, NODES)  # another model of the same mesh: the cached bodies
     assert _close(_sums(again, SIDESLIP, mesh), full) and _close(_sums(built, ZERO_SIDESLIP, mesh), full_zero)
     assert np.any(np.abs(full[:, 1]) > 1e-3 * np.abs(full).max())  # sideslip's side force is there
     gothert.clear_solver_cache()

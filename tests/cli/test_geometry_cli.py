@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 
@@ -40,6 +41,13 @@ def test_starship_example_uses_the_paper_reference(capsys):
     assert out["reference_area_m2"] == 64.0 and out["moment_reference_m"] == [25.0, 0.0, 0.0]
 
 
+@functools.cache
+def _family_mesh(name):
+    """The example file's mesh built by the library (once per family for the four formats below)."""
+    vehicle = load_case(VEHICLES / f"{name}.toml").vehicle
+    return vehicle_mesh(vehicle.family, vehicle.parameters)
+
+
 @pytest.mark.parametrize("name", ["glider", "hypersonic_xv", "starship", "space_rescue", "launcher"])
 @pytest.mark.parametrize("suffix", [".stl", ".obj", ".tri", ".vtu"])
 def test_families_export_plot_and_reimport(tmp_path, capsys, name, suffix):
@@ -53,10 +61,7 @@ def test_families_export_plot_and_reimport(tmp_path, capsys, name, suffix):
     assert main(args) == 0
     summary = json.loads(capsys.readouterr().out)
     back = read_mesh(out_file)
-    mesh = vehicle_mesh(
-        load_case(VEHICLES / f"{name}.toml").vehicle.family,
-        load_case(VEHICLES / f"{name}.toml").vehicle.parameters,
-    )
+    mesh = _family_mesh(name)
     assert mesh.n_panels == summary["panels"]
     # STL and Cart3D hold triangles: compare with the triangulated mesh (a warped quad's two triangles
     # differ slightly in area from its mean-plane area)
