@@ -12,13 +12,15 @@ ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text()
 
 
-def test_readme_api_example_runs():
+def test_readme_api_example_runs(monkeypatch, capsys):
+    """The example run in this process from the repository root, as a user runs it there (a fresh
+    interpreter's ``import reentry`` is test_top_level_api_is_lazy's)."""
     blocks = re.findall(r"```python\n(.*?)```", README, re.S)
     (example,) = [b for b in blocks if "import reentry\n" in b]
     assert len(example.strip().splitlines()) <= 10
-    r = subprocess.run([sys.executable, "-c", example], cwd=ROOT, capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
-    assert "Mach threshold" in r.stdout
+    monkeypatch.chdir(ROOT)
+    exec(compile(example, "README.md", "exec"), {"__name__": "__main__"})
+    assert "Mach threshold" in capsys.readouterr().out
 
 
 def test_top_level_api_is_lazy():

@@ -142,9 +142,15 @@ def test_profile_reports_progress_and_records_provenance(tmp_path, capsys, monke
 
     monkeypatch.setattr(options, "MAX_DENSE_PANELS", 10)  # inclination Mach numbers only: fast
     monkeypatch.setattr(potential, "MAX_DENSE_PANELS", 10)
-    case = CASES / "demo.toml"
+    # the demo case on 0.3 m panels (1,116, not 7,176: the progress and the provenance do not depend on
+    # them; test_profile_job_writes_outputs does the same)
+    text = (CASES / "demo.toml").read_text()
+    case = tmp_path / "demo.toml"
+    coarse = "[vehicle.parameters]\npanel_size_m = 0.3\n\n[vehicle.aero]"
+    case.write_text(text.replace("[vehicle.aero]", coarse))
+    assert case.read_text() != text
     r = _Reports()
-    run_profile(load_case(case), CASES, tmp_path / "lib", progress=r)
+    run_profile(load_case(case), tmp_path, tmp_path / "lib", progress=r)
     r.check()
     argv = ["profile", str(case), "--out", str(tmp_path / "cli")]
     monkeypatch.setattr(sys, "argv", ["reentry", *argv])  # the command as typed
