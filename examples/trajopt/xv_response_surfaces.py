@@ -11,18 +11,18 @@ src/reentry/mdo/data/xv_aero_model.json); ``--forces PATH.npz`` keeps the analys
         -o src/reentry/mdo/data/xv_aero_model.json --forces /tmp/xv_forces.npz
 
 Measured (30 samples, 12 held out; inclination mesh 28 fuselage panels around a section, 8 per wing
-chord; panel-method mesh 16 around, 6 per chord; 2 shared cores under load): analysis 493 s for the 84
-meshes at Table 2's Mach numbers (+13 s for Mach 1.5, 2), fit 161 s for the 120 surfaces; xv_screen
-dropped 6 of 1200 training and 3 of 480 held-out (vehicle, Mach, point) cells (failed panel solutions).
+chord; panel-method mesh 16 around, 6 per chord, the jump cut on (reentry.aero.PotentialOptions); 2
+shared cores under heavy load): analysis 736 s for the 84 meshes at Table 2's Mach numbers and 1.5, 2,
+fit 522 s for the 120 surfaces; xv_screen dropped none of the 1200 training and 480 held-out cells.
 
 - Supersonic (Mach 1.5–6, inclination methods): all 48 of Table 2's and the 24 at 1.5, 2 meet 1e-2;
-  L/q 1.3e-4 – 1.2e-3 (α = 0 included: 4.6e-4 – 9.5e-4), D/q 4.1e-4 – 6.2e-3 (worst at (0, −8°),
-  Mach 3–4), M/q 4.6e-4 – 3.3e-3.
-- Subsonic and transonic (0.3–1.1, panel method): 2 of 48 meet (D/q at Mach 0.3 and 0.7, (0, 0): 9.0e-3,
-  3.1e-3); L/q 0.12 – 5.3, D/q 3.1e-3 – 3.2, M/q 6.2e-2 – 3.2. The panel method's solutions scatter by
-  10 % and more between neighbouring vehicles at α = 8° (C_p of −1e2 to −1e7 on panels at the wing-root
-  trailing edge against the fuselage side and on slivers of the wing/elevon strips), which no
-  interpolant follows; see reentry.mdo.surrogates.xv_screen and the report to the lead.
+  L/q 1.3e-4 – 1.2e-3, D/q 4.1e-4 – 6.2e-3 (worst at (0, −8°), Mach 3–4), M/q 4.6e-4 – 3.3e-3.
+- Subsonic and transonic (0.3–1.1, panel method): 8 of 48 meet, all D/q (at (0, 0) and α = 4° from
+  Mach 0.3 to 1.1 except (0, 0) at 0.9, and α = 8° at 1.1); L/q 1.1e-2 – 1.3 (001 Fig. 3's surface,
+  Mach 0.3 at (0, 0): 2.85e-2), D/q 1.2e-3 – 0.22, M/q 2.1e-2 – 0.87; the α = 4° and 8° surfaces of
+  L/q and M/q miss most (0.27 – 1.3). Before the jump cut on union meshes (the panel method's C_p of
+  −1e2 to −1e7 at the wing-root trailing edge against the fuselage side) 2 of 48 met and Fig. 3's
+  surface was at 0.16.
 
 What made the supersonic surfaces meet 1e-2 (the previous version of this example, 25 samples at Mach
 3–6: D/q 2.6e-2 – 3.6e-1, α = 0 L/q and M/q 1.8e-2 – 4.6e-2): the fuselage's around-section count fixed
