@@ -36,6 +36,7 @@ from reentry.trajectory.kernels import (
     borrowed,
     derivative_sc,
     law_command,
+    law_command_call,
     law_command_sc,
     law_state,
     node_time,
@@ -68,6 +69,11 @@ def stage(y, d, w, fac, out):
     derivative_sc(y, r, v, m, rho, mach, alpha, sb, cb, d, w, fac, trig, out)
 
 
+#: :func:`stage` as a called function (compiled once) for the sites off the trial-step loop: inlining
+#: the whole law and equations at every site multiplied the compile time
+_stage = njit(cache=True, error_model="numpy")(stage.py_func)
+
+
 @njit(cache=True, error_model="numpy")
 def _rms(x, scale):
     s = 0.0
@@ -86,7 +92,7 @@ def initial_step(y0, f0, t_max, d, w, fac, rtol, atol, work):
     f1 = np.empty_like(y0)
     for i in range(y0.size):
         work[i] = y0[i] + h0 * f0[i]
-    stage(work, d, w, fac, f1)
+    _stage(work, d, w, fac, f1)
     d2 = _rms(f1 - f0, scale) / h0
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = max(1e-6, h0 * 1e-3)
@@ -112,12 +118,14 @@ def try_step(t, y, h, K, tab, d, w, fac, rtol, atol, y_new, work, f):
     n_st = b.size
     n = y.size
     for s in range(1, n_st + 1):
+        # one call site of the inlined stage (the last one at the new state)
+        at = work if s < n_st else y_new
         if s < n_st:
             _combine(K, a, s, s, y, h, work)
-            stage(work, d, w, fac, f)
         else:
-            _combine(K, tab[8], 0, n_st, y, h, y_new)
-            stage(y_new, d, w, fac, f)
+            # int(0), not 0: numba types a literal argument Literal[int](0) and compiles the callee again
+            _combine(K, tab[8], int(0), n_st, y, h, y_new)  # noqa: UP018, RUF046
+        stage(at, d, w, fac, f)
         for i in range(n):
             K[s, i] = f[i]
     e5n, e3n = 0.0, 0.0
@@ -142,7 +150,7 @@ def dense_coefficients(t_old, h, y_old, y, f_old, K, tab, d, w, fac, F, work, f)
     for e in range(a_x.shape[0]):
         s = n_st + 1 + e
         _combine(K, a_x, e, s, y_old, h, work)
-        stage(work, d, w, fac, f)
+        _stage(work, d, w, fac, f)
         for i in range(y.size):
             K[s, i] = f[i]
     for i in range(y.size):
@@ -170,7 +178,7 @@ def dense_at(t, t_old, h, y_old, F, out):
         out[i] = acc + y_old[i]
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, error_model="numpy")
 def _g(t, j, t_old, h, y_old, F, d, fac, limits, work):
     dense_at(t, t_old, h, y_old, F, work)
     _, _, _, v, _, _, _, alt, _, mach = air_data(work, d, fac)
@@ -227,6 +235,17 @@ def _record(k, t, y, d, w, fac, ts, ys, ctl):
     for i in range(y.size):
         ys[i, k] = y[i]
     ctl[0, k], ctl[1, k] = law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach)
+
+
+@njit(cache=True, error_model="numpy")
+def _record_once(k, t, y, d, w, fac, ts, ys, ctl):
+    """:func:`_record` called, the law called too (the first output and the stop's; :func:`_record` is
+    inlined in the loop over the outputs)"""
+    r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, d, fac)
+    ts[k] = t
+    for i in range(y.size):
+        ys[i, k] = y[i]
+    ctl[0, k], ctl[1, k] = law_command_call(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach)
 
 
 @njit(cache=True, error_model="numpy")
@@ -306,9 +325,9 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
     tab = (*tab, borrowed(c_x), borrowed(b_row))
     work, y, y_new, f_old, f = bufs[0], bufs[1], bufs[2], bufs[3], bufs[4]
     n_max = ts.size
-    stage(y, d, w, fac, f)
+    _stage(y, d, w, fac, f)
     K[0] = f
-    _record(0, 0.0, y, d, w, fac, ts, ys, ctl)
+    _record_once(int(0), 0.0, y, d, w, fac, ts, ys, ctl)  # noqa: UP018, RUF046  (no Literal: one compile)
     h_abs = initial_step(y, f, t_max, d, w, fac, rtol, atol, work)
     calls, n_out, i_out, t, code = 2, 1, 1, 0.0, 0
     g_old = _stops(y, d, fac, limits)
@@ -328,17 +347,17 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
             t_stop, code = _stop_in_step(g_old, g_new, t, h, y, F, d, fac, limits, work)
             while i_out * output_step < t_stop - 1e-12 * max(1.0, t_stop) and n_out < n_max - 1:
                 dense_at(i_out * output_step, t, h, y, F, work)
-                _record(n_out, i_out * output_step, work, d, w, fac, ts, ys, ctl)
+                _record(int(n_out), i_out * output_step, work, d, w, fac, ts, ys, ctl)
                 n_out, i_out = n_out + 1, i_out + 1
             if code or finished:
                 dense_at(t_stop, t, h, y, F, work)
-                _record(n_out, t_stop, work, d, w, fac, ts, ys, ctl)
+                _record_once(int(n_out), t_stop, work, d, w, fac, ts, ys, ctl)
                 n_out += 1
         if code or finished:
             return n_out, code, calls
         g_old = g_new
         # the law state advances once per accepted step, at its end
-        law_command(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)
+        law_command_call(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)
         w[0], w[1], w[2] = w[3], w[4], w[5]
         t = t_new
         y[:] = y_new

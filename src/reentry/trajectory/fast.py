@@ -178,8 +178,18 @@ def _batch(y0s, dt, t_max, d, limits, facs, heat_k, nose):
     out = np.empty((11, n))
     for i in prange(n):
         fac = (facs[0, i], facs[1, i], facs[2, i])
+        # bool(False), not False: numba would type Literal[bool](False) and compile the flight again
         g, q, hf, te, y, code, _, _, _ = _fly_one(
-            y0s[:, i].copy(), dt, t_max, dt, d, limits, fac, heat_k, nose, False
+            y0s[:, i].copy(),
+            dt,
+            t_max,
+            dt,
+            d,
+            limits,
+            fac,
+            heat_k,
+            nose,
+            bool(False),  # noqa: UP018
         )
         out[0, i], out[1, i], out[2, i], out[3, i] = g, q, hf, te
         out[4:, i] = y
@@ -290,7 +300,7 @@ def compiled_batch(vehicle, initial, law, y0s, factors, planet, atmosphere, stop
     # runs handed to the threads in chunks as they free up, not one equal share each: a thread slowed
     # by other work on its core (or a share of long runs) no longer holds the batch up
     with numba.parallel_chunksize(BATCH_CHUNK):
-        out = _batch(y0s, step, stop.time_max, d, limits, np.stack(factors), k, nose)
+        out = _batch(y0s, float(step), float(stop.time_max), d, limits, np.stack(factors), k, nose)
     peak_h = out[2] if heating is not None else np.full(y0s.shape[1], np.nan)
     return out[0], out[1], peak_h, out[3], out[4:10], out[10].astype(np.int64)
 
@@ -311,16 +321,17 @@ def compiled_simulate(
     (method DOP853 or RK4, rtol, atol, step, output_step). TypeError when the inputs are not ones it
     handles. The derived quantities are evaluated with ``atmosphere`` itself."""
     y0, d, limits = compiled_inputs(vehicle, initial, law, planet, atmosphere, stop, dyn, tables)
-    fac = (1.0, 1.0, 1.0)
+    # floats throughout (an int from a case file would compile the kernels again for its type)
+    fac, t_max, out_step = (1.0, 1.0, 1.0), float(stop.time_max), float(options.output_step)
     if options.method == "DOP853":
         ts, ys, ctl, code, _ = adaptive.fly(
-            y0, stop.time_max, options.output_step, options.rtol, options.atol, d, fac, limits, _tableau(),
+            y0, t_max, out_step, float(options.rtol), float(options.atol), d, fac, limits, _tableau(),
         )  # fmt: skip
         if code < 0:
             raise RuntimeError("integration failed: the step size became too small")
     else:
         *_, code, ts, ys, ctl = _fly_one(
-            y0, options.step, stop.time_max, options.output_step, d, limits, fac, 0.0, -1.0, True,
+            y0, float(options.step), t_max, out_step, d, limits, fac, 0.0, -1.0, True,
         )  # fmt: skip
     system = FlightSystem(dyn, vehicle, atmosphere)
     controls = Controls(ctl[0].copy(), ctl[1].copy(), np.zeros(ts.size))

@@ -39,15 +39,14 @@ def rk4_step_for(stage: Callable) -> Callable:
     def rk4_step(t, y, h, args, k, out):
         k1, k2, k3, k4, work = k
         rows = y.shape[0]
-        for i in range(rows):
-            work[i] = y[i] + 0.5 * h * k1[i]
-        stage(t + 0.5 * h, work, args, k2)
-        for i in range(rows):
-            work[i] = y[i] + 0.5 * h * k2[i]
-        stage(t + 0.5 * h, work, args, k3)
-        for i in range(rows):
-            work[i] = y[i] + h * k3[i]
-        stage(t + h, work, args, k4)
+        # the three stages in one loop: one call site of the stage (numba inlines it once)
+        for s in range(3):
+            src = k1 if s == 0 else (k2 if s == 1 else k3)
+            dst = k2 if s == 0 else (k3 if s == 1 else k4)
+            c = 0.5 * h if s < 2 else h
+            for i in range(rows):
+                work[i] = y[i] + c * src[i]
+            stage(t + c, work, args, dst)
         for i in range(rows):
             out[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
 

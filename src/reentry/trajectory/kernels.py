@@ -506,12 +506,17 @@ def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig
     return alpha, ratio, on, sign
 
 
+#: :func:`law_command` as a called function, compiled once for the sites off the hot loops (each inlined
+#: copy of the law costs its compile again)
+law_command_call = njit(cache=True, error_model="numpy")(law_command.py_func)
+
+
 @njit(cache=True, error_model="numpy")
 def command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach):
     """:func:`law_command` callable from Python (tests); ``w`` may be the law state alone (6 values)"""
     full = law_state(d)
     full[:6] = w[:6]
-    out = law_command(d, full, r, lon, lat, v, gam, psi, m, h, rho, mach)
+    out = law_command_call(d, full, r, lon, lat, v, gam, psi, m, h, rho, mach)
     w[:6] = full[:6]
     return out
 
