@@ -122,6 +122,9 @@ XV = ROOT / "examples" / "studies" / "hypersonic_xv.toml"
         ("final_mach", "9.0"),
         ("intervals", "2"),
         ("surface_samples", "3"),
+        ("approach_altitude_min_m", "-5.0"),
+        ("approach_altitude_min_m", "1500.0"),  # above the gate's top (approach_altitude_max_m 1000)
+        ("acceptable_tolerance", "0.0"),
     ],
 )
 def test_codesign_table_refuses_bad_values_naming_the_key(tmp_path, capsys, key, bad):

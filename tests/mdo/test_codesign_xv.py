@@ -9,6 +9,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
+from reentry.errors import InputError
 from reentry.mdo.collocation import xv, xv_solve
 from reentry.mdo.surrogates import latin_hypercube
 
@@ -200,6 +201,22 @@ def test_the_problem_transcribes_with_its_constraints_finite_at_the_guess(models
     fixed = {q.name for q in held.parameters if q.bounds[0] == q.bounds[1]}
     assert fixed == {"length", *xv.SHAPE_PARAMETERS}
     assert "tank_volume" not in {c.name for c in held.constraints}
+
+
+def test_the_approach_floor_bounds_the_return_and_its_gate(models):
+    """``approach_floor``: the return phase flies no lower than the floor and ends in the gate between it
+    and the approach's top; the acceleration still starts on the ground; a floor at or above the top is
+    refused."""
+    from reentry.planet import EARTH
+
+    study = xv.XVStudy(intervals=(6, 6), approach_floor=300.0)
+    acc, ret = xv.xv_problem(study, models, EARTH).phases
+    r0 = EARTH.radius
+    assert ret.state_bounds["radius"][0] == pytest.approx(r0 + 300.0)
+    assert ret.final["radius"] == pytest.approx((r0 + 300.0, r0 + study.approach[0]))
+    assert acc.state_bounds["radius"][0] == pytest.approx(r0) and acc.initial["radius"] == pytest.approx(r0)
+    with pytest.raises(InputError, match="approach_floor"):
+        xv.XVStudy(approach_floor=study.approach[0])
 
 
 def test_solve_steps_cap_the_acceleration_on_the_coarse_mesh_only():

@@ -57,6 +57,7 @@ def study_of(case: CaseFile) -> xv.XVStudy:
         final_mach=s.final_mach,
         heading=d(s.heading_deg),
         approach=(s.approach_altitude_max_m, s.approach_speed_max_m_s),
+        approach_floor=s.approach_altitude_min_m,
         length=(s.length_min_m, s.length_max_m),
         intervals=(s.intervals, s.intervals),
         fixed={"engine_station": s.engine_station},
@@ -193,7 +194,10 @@ def run_codesign(
     planet, _ = build.planet(case.planet)
     atmosphere = _atmosphere(case, base_dir, source)
     method = TRANSCRIPTIONS[transcription or "hs"]
-    opts = SolverOptions(method, max_iterations=case.codesign.max_iterations, print_level=print_level)
+    acceptable = {"acceptable_tol": case.codesign.acceptable_tolerance, "acceptable_iter": 10}
+    opts = SolverOptions(
+        method, max_iterations=case.codesign.max_iterations, print_level=print_level, ipopt=acceptable
+    )
     result, steps, converged = solve_xv(study, models, planet, opts)
     p = dict(result.parameters)
     numeric = {k: float(v) for k, v in xv.masses(study, models, p, np)[0].items()}

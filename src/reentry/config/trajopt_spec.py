@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from reentry.config.base import _Model
 
@@ -91,6 +91,13 @@ class CodesignSpec(_Model):
     max_dynamic_pressure_Pa: float = Field(50e3, gt=0.0, le=1e6)
     final_mach: float = Field(5.0, gt=1.0, le=6.0, description="Mach at the end of the acceleration")
     approach_altitude_max_m: float = Field(1000.0, gt=0.0, le=2e4)
+    approach_altitude_min_m: float = Field(
+        0.0,
+        ge=0.0,
+        lt=2e4,
+        description="the return's floor [m]: no lower before the approach gate, which it ends in, up to "
+        "approach_altitude_max_m (0: down to the ground)",
+    )
     approach_speed_max_m_s: float = Field(150.0, gt=20.0, le=1000.0)
     length_min_m: float = Field(9.0, ge=8.0, le=16.0, description="fuselage length l_f bounds [m]")
     length_max_m: float = Field(16.0, ge=8.0, le=16.0)
@@ -101,6 +108,15 @@ class CodesignSpec(_Model):
         "hypersonic_xv_surfaces.json", min_length=1, description="relative to the case file"
     )
     max_iterations: int = Field(3000, ge=1, le=1_000_000)
+    acceptable_tolerance: float = Field(
+        1e-4,
+        gt=0.0,
+        le=1.0,
+        description="IPOPT's acceptable_tol (with acceptable_iter 10): a step ends 'solved to acceptable "
+        "level' when its scaled NLP error stays below this for 10 iterations, the constraints still held to "
+        "1e-6 (measured: with the return down to the ground and l_f >= 10 m, the design step cycled at a "
+        "dual infeasibility of ~1e-5 between two iterates whose objective agreed to 8 digits)",
+    )
     engine_station: float = Field(
         0.42,
         ge=0.2,
@@ -111,3 +127,16 @@ class CodesignSpec(_Model):
             "gives it; the family's default 0.3 puts it at 50.5 %, untrimmable by a 10 deg elevon"
         ),
     )
+
+    @model_validator(mode="after")
+    def _check(self) -> CodesignSpec:
+        if self.approach_altitude_min_m >= self.approach_altitude_max_m:
+            raise ValueError(
+                f"approach_altitude_min_m ({self.approach_altitude_min_m:g}) must be below "
+                f"approach_altitude_max_m ({self.approach_altitude_max_m:g})"
+            )
+        if self.length_min_m >= self.length_max_m:
+            raise ValueError(
+                f"length_min_m ({self.length_min_m:g}) must be below length_max_m ({self.length_max_m:g})"
+            )
+        return self

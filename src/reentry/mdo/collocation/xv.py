@@ -153,6 +153,8 @@ class XVStudy:
     final_mach: float = 5.0
     heading: float = 90.0 * DEG
     approach: tuple[float, float] = (1000.0, 150.0)
+    approach_floor: float = 0.0
+    """the return phase's lowest altitude [m] (and the approach gate's lower end)"""
     length: tuple[float, float] = (9.0, 16.0)
     intervals: tuple[int, int] = (30, 30)
     stability_margin: float = 0.0
@@ -174,6 +176,11 @@ class XVStudy:
             raise InputError("case", f"must be 1 or 2, got {self.case}")
         if self.engine_count < 1:
             raise InputError("engine_count", f"needs at least one engine, got {self.engine_count}")
+        if not (0.0 <= self.approach_floor < self.approach[0]):
+            raise InputError(
+                "approach_floor",
+                f"must be in [0, {self.approach[0]}) m (the gate's top), got {self.approach_floor}",
+            )
 
     @property
     def heading_change(self) -> float:
@@ -434,9 +441,11 @@ def xv_problem(
     )  # fmt: skip
     ret = Phase(
         "return", STATE_NAMES, ctl, ode, (60.0, 5000.0), g2,
-        final={"radius": (r0, r0 + study.approach[0]), "speed": (20.0, study.approach[1]),
-               "longitude": 0.0, "latitude": 0.0, "heading": study.heading + study.heading_change},
-        state_bounds=states, control_bounds={**controls, "bank": (-study.bank_max, study.bank_max)},
+        final={"radius": (r0 + study.approach_floor, r0 + study.approach[0]),
+               "speed": (20.0, study.approach[1]), "longitude": 0.0, "latitude": 0.0,
+               "heading": study.heading + study.heading_change},
+        state_bounds={**states, "radius": (r0 + study.approach_floor, states["radius"][1])},
+        control_bounds={**controls, "bank": (-study.bank_max, study.bank_max)},
         rate_limits=rates, path=path, scales=scales, intervals=study.intervals[1],
         mesh=clustered_mesh(study.intervals[1], start=False),
         initial_time=(study.acceleration_duration[0], study.acceleration_duration[1]),
