@@ -25,12 +25,14 @@ demo: $(VENV)/.installed
 		--workers 2 --population 20 --generations 6 --compare examples/studies/glider_000_table3.csv
 
 # the layer and config contracts of DESIGN.md, the style checks, then the suite without the long
-# studies marked slow (they run with `make test-slow`: collocation at full size, memory measurements)
+# studies marked slow (they run with `make test-slow`: collocation at full size, memory measurements);
+# BLAS at one thread: the panel method's GMRES products spin a second OpenBLAS thread that the suite's
+# own work needs (measured on an aero/surrogate-heavy subset: 54.0 against 69.0 CPU-s)
 test: $(VENV)/.installed-test
 	$(BIN)/lint-imports
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
-	$(BIN)/python -m pytest -q -m "not slow"
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -q -m "not slow"
 
 test-slow: $(VENV)/.installed-test
 	$(BIN)/python -m pytest -q -m slow
