@@ -41,7 +41,7 @@ def solve_xv(
        acceleration no longer than ``coarse_duration_max``;
     3. with the tank constraint, if the study asks for it (from a design that minimum mass made small,
        the hull grows to hold the propellant: started with the tank, IPOPT shrank the vehicle into a
-       local infeasibility), from the last optimum made large enough to hold it (:func:`holding_the_tank`);
+       local infeasibility);
     4. with trim and stability as the study asks;
     5. the whole problem on the study's mesh (the acceleration's duration free again).
 
