@@ -52,7 +52,8 @@ docs: $(VENV)/.installed-test
 # better part of an hour: .venv/bin/python benchmarks/bench_fuzz.py)
 bench: $(VENV)/.installed
 	for f in benchmarks/bench_*.py; do \
-		case $$f in *bench_fuzz.py) args="--check 2000 --commands 40";; *) args="";; esac; \
+		case $$f in *bench_fuzz.py) args="--check 2000 --commands 40";; *bench_compile.py) args="--all-only";; \
+			*) args="";; esac; \
 		$(BIN)/python $$f $$args || exit 1; \
 	done
 
