@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 
 from reentry.errors import InputError
-from reentry.mass.hypersonic import LH2_DENSITY
 from reentry.mdo.collocation import xv, xv_solve
 from reentry.mdo.surrogates import latin_hypercube
 
@@ -218,27 +217,6 @@ def test_the_approach_floor_bounds_the_return_and_its_gate(models):
     assert acc.state_bounds["radius"][0] == pytest.approx(r0) and acc.initial["radius"] == pytest.approx(r0)
     with pytest.raises(InputError, match="approach_floor"):
         xv.XVStudy(approach_floor=study.approach[0])
-
-
-def test_the_tank_steps_start_holds_the_propellant(models):
-    """Before the first step with the tank: h_f raised to its bound, then l_f, until the hull holds the
-    propellant at the tank share (543 kg, the 001 study's design step, from the box's smallest corner,
-    where that step ended); a vehicle that already holds it is left as it is; the length bound is not
-    passed."""
-    study = xv.XVStudy()
-    corner = {"length": 10.0, "width": 1.4, "height": 0.30, "ramp": math.radians(2.0), "chord": 2.4,
-              "sweep": math.radians(60.0), "intake_area": 0.38, "gross_mass": 3382.0, "max_thrust": 28e3,
-              "max_load_factor": 1.5, "propellant_mass": 543.0, "geo_body_area": 1.0}  # fmt: skip
-    need = corner["propellant_mass"] / LH2_DENSITY / study.tank_share
-    big = xv_solve.holding_the_tank(study, models, corner)
-    assert "geo_body_area" not in big  # the auxiliary parameters are left for the next problem to tie
-    assert big["height"] == pytest.approx(xv.SHAPE_UPPER[xv.SHAPE_PARAMETERS.index("height")])
-    assert 10.0 < big["length"] <= study.length[1]
-    volume = float(xv.geometry_values(models, big, np)["fuselage_volume"])
-    assert volume == pytest.approx(need, rel=1e-9) or big["length"] == study.length[1]
-    assert xv_solve.holding_the_tank(study, models, big) == big
-    short = xv_solve.holding_the_tank(replace(study, length=(10.0, 11.0)), models, corner)
-    assert short["length"] == 11.0
 
 
 def test_solve_steps_cap_the_acceleration_on_the_coarse_mesh_only():

@@ -7,15 +7,11 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import replace
 
-import numpy as np
-
-from reentry.mass.hypersonic import LH2_DENSITY
 from reentry.mdo.collocation.models import guess_from_solution
 from reentry.mdo.collocation.problem import SolverOptions
 from reentry.mdo.collocation.solve import solve
-from reentry.mdo.collocation.xv import XVModels, XVStudy, geometry_values, parameters, xv_problem
+from reentry.mdo.collocation.xv import XVModels, XVStudy, parameters, xv_problem
 from reentry.mdo.collocation.xv_guess import START
-from reentry.mdo.collocation.xv_surfaces import SHAPE_PARAMETERS, SHAPE_UPPER
 from reentry.planet import Planet
 
 #: the largest mesh (intervals per phase) whose NLP :func:`solve_xv` builds as one expanded SX graph
@@ -58,8 +54,6 @@ def solve_xv(
     params, phases, log, result = dict(START if guess is None else guess), None, [], None
     converged = None
     for name, st, held in solve_steps(study, coarse, hold_first):
-        if st.tank and converged is not None:
-            params = holding_the_tank(st, models, params)
         design_names = {q.name for q in parameters(st)}
         problem = xv_problem(st, models, planet, {k: v for k, v in params.items() if k in design_names},
                              phases, fixed_vehicle=held)  # fmt: skip
@@ -71,29 +65,6 @@ def solve_xv(
         params = dict(result.parameters)
         phases = tuple(guess_from_solution(ph) for ph in result.phases)
     return result, log, converged
-
-
-def holding_the_tank(study: XVStudy, models: XVModels, params: Mapping) -> dict:
-    """The design parameters ``params`` (a step's optimum) made large enough that the hull holds the
-    loaded propellant at the study's tank share: h_f at 10 m raised first (the hull's volume about
-    proportional to it), up to its bound, then l_f (volume ∝ l_f³, the shape at 10 m kept), up to its
-    bound — the start of the first step with the tank constraint. From the tankless optimum itself (every
-    shape parameter on the bound that shrinks the vehicle, hull 2.6 m³ against the 15.3 m³ its 543 kg of
-    LH2 needs, measured on the 001 study) IPOPT stayed in its restoration phase for the whole iteration
-    cap."""
-    design = {k: float(v) for k, v in params.items() if not k.startswith(("aero_", "geo_"))}
-    need = design["propellant_mass"] / LH2_DENSITY / study.tank_share
-
-    def volume(d):
-        return float(geometry_values(models, d, np)["fuselage_volume"])
-
-    v = volume(design)
-    if v < need:
-        design["height"] = min(design["height"] * need / v, SHAPE_UPPER[SHAPE_PARAMETERS.index("height")])
-        v = volume(design)
-    if v < need:
-        design["length"] = min(design["length"] * (need / v) ** (1.0 / 3.0), study.length[1])
-    return design
 
 
 def expanded(study: XVStudy) -> bool:
