@@ -152,7 +152,8 @@ def run_trajopt(
         last = k == len(spec.continuation) - 1
         if last and spec.refine_tolerance is not None:
             ref = refine(problem, opts, spec.refine_tolerance, spec.refine_passes)
-            result, passes = ref.result, tuple((n[0], worst) for n, worst in ref.passes)
+            # one phase: (its intervals, the largest interval error) per solve
+            result, passes = ref.result, tuple((counts[0], worst) for counts, worst in ref.passes)
         else:
             result = solve(problem, opts)
         steps.append((factor, result.success, result.iterations))
