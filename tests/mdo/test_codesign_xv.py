@@ -271,3 +271,35 @@ def test_the_case_files_engine_station_puts_table_3s_cg_at_57_percent(models):
     assert cg(0.3) < 0.52
     m, _ = xv.masses(xv.XVStudy(fixed={"engine_station": station}), models, p, np)
     assert sum(float(v) for v in m.values()) == pytest.approx(3744.0, rel=0.01)  # Table 3's gross mass
+
+
+def test_the_fuselage_depth_ratio_reaches_the_mass_model_and_the_sampled_hulls(models):
+    """``[codesign] fuselage_depth_ratio`` (2.9: the depth 001's tank rule implies) is the family's
+    parameter in the sampled vehicles and HASA's equivalent diameter D_be = √(4 w_f depth / π) in the
+    mass model (at the same wetted area the body mass changes only through D_be, by the ratio that
+    hasa.body_mass itself gives), and the sampled hulls are deeper: they hold 2.5-2.9 times the volume."""
+    from reentry.config.trajopt_spec import CodesignSpec
+    from reentry.mass import hasa
+
+    p = {**xv.TABLE3_TWO_ENGINE, "max_load_factor": 3.0, "max_thrust": 45e3}
+    flat, _ = xv.masses(xv.XVStudy(fixed={"fuselage_depth_ratio": 1.0}), models, p, np)
+    deep, _ = xv.masses(xv.XVStudy(fixed={"fuselage_depth_ratio": 2.9}), models, p, np)
+    lf, k = p["length"], p["length"] / 10.0
+    d_be = math.sqrt(4.0 * p["width"] * p["height"] * k * k / math.pi)
+    area = 30.0
+    expected = hasa.body_mass(lf, d_be * math.sqrt(2.9), area, 4.5, 5e4) / hasa.body_mass(
+        lf, d_be, area, 4.5, 5e4
+    )
+    assert float(deep["fuselage"]) / float(flat["fuselage"]) == pytest.approx(expected, rel=1e-9)
+    assert expected < 0.99  # a deeper D_be at the same wetted area is lighter: the check can fail
+    others = [k for k in flat if k != "fuselage"]
+    assert [float(flat[k]) for k in others] == [float(deep[k]) for k in others]
+
+    shapes = latin_hypercube(2, xv.SAMPLE_LOWER, xv.SAMPLE_UPPER, seed=2)
+    fixed = {"engine_intake_area_m2": 0.393 * (10 / 11.97) ** 2 / 2}
+    vol = xv.GEOMETRY_OUTPUTS.index("fuselage_volume")
+    v1 = xv.geometry_samples(shapes, 2, fixed)[:, vol]
+    v29 = xv.geometry_samples(shapes, 2, {**fixed, "fuselage_depth_ratio": 2.9})[:, vol]
+    assert np.all((v29 / v1 > 2.5) & (v29 / v1 < 2.9))  # 2.62-2.68 measured: the ramp and nose take a share
+    with pytest.raises(ValueError, match="fuselage_depth_ratio"):
+        CodesignSpec(fuselage_depth_ratio=0.5)

@@ -60,7 +60,7 @@ def study_of(case: CaseFile) -> xv.XVStudy:
         approach_floor=s.approach_altitude_min_m,
         length=(s.length_min_m, s.length_max_m),
         intervals=(s.intervals, s.intervals),
-        fixed={"engine_station": s.engine_station},
+        fixed={"engine_station": s.engine_station, "fuselage_depth_ratio": s.fuselage_depth_ratio},
     )
 
 
@@ -83,7 +83,8 @@ def _fixed(spec) -> dict:
     at 11.97 m, scaled by similarity: the surfaces do not take A_PCTJ, as 001's do not)."""
     per_engine = 0.393 * (10.0 / 11.97) ** 2 / spec.engine_count
     return {**SURFACE_MESH, "engine_count": spec.engine_count, "engine_intake_area_m2": per_engine,
-            "engine_station": spec.engine_station}  # fmt: skip
+            "engine_station": spec.engine_station,
+            "fuselage_depth_ratio": spec.fuselage_depth_ratio}  # fmt: skip
 
 
 #: the highest altitude the study's flight may reach [m] (the NLP's bound is 40 km); the atmosphere must
@@ -108,7 +109,7 @@ def models_of(case: CaseFile, base_dir: str | Path, source: str, progress=None) 
     path = Path(base_dir) / spec.surfaces_file
     key = {"samples": spec.surface_samples, "seed": spec.surface_seed, "engines": spec.engine_count,
            "mesh": SURFACE_MESH, "version": xv.SURFACES_VERSION,
-           "engine_station": spec.engine_station}  # fmt: skip
+           "engine_station": spec.engine_station, "depth_ratio": spec.fuselage_depth_ratio}  # fmt: skip
     samples = xv.load_samples(path, key)
     if samples is None:
         samples = xv.sample_surfaces(_surface_inputs(spec), spec.engine_count, _fixed(spec), progress)

@@ -128,6 +128,18 @@ class CodesignSpec(_Model):
         ),
     )
 
+    fuselage_depth_ratio: float = Field(
+        1.0,
+        ge=1.0,
+        le=3.5,
+        description=(
+            "the family's full fuselage depth / h_f, in the sampled vehicles and the mass model: 1 reads "
+            "h_f as the depth (001's fuselage masses and supersonic L/D); 2.9 is the depth 001's tank rule "
+            "implies (tests/validation/test_tsuchiya_hypersonic_xv_tank.py), at which its four vehicles hold "
+            "their LH2 in half the hull"
+        ),
+    )
+
     @model_validator(mode="after")
     def _check(self) -> CodesignSpec:
         if self.approach_altitude_min_m >= self.approach_altitude_max_m:

@@ -270,7 +270,8 @@ def masses(study: XVStudy, models: XVModels, p: Mapping, xp=ca) -> tuple[dict, d
     k = lf / 10.0
     n_ult = 1.5 * p["max_load_factor"]
     q_max = study.dynamic_pressure_max
-    d_be = xp.sqrt(4.0 * p["width"] * p["height"] * k * k / math.pi)
+    depth = family.fuselage_depth_ratio * p["height"]  # the hull's full depth (1: h_f)
+    d_be = xp.sqrt(4.0 * p["width"] * depth * k * k / math.pi)
     wing_area, aspect, mid, theoretical = _wing(p, family, xp)
     m = {
         "fuselage": hasa.body_mass(lf, d_be, geo["body_area"], n_ult, q_max),
