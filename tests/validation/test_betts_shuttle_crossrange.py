@@ -111,8 +111,11 @@ def check(
     assert ph.duration == pytest.approx(tf_ref, abs=time_tol)
     planet = Planet("betts-earth", MU, RE, 0.0, 0.0)
     vehicle = VehicleModel(MASS, AREA, lambda m, a, c: (*betts_aero(m, a), 0.0 * a))
-    rei = reintegrate(ph, DYN, vehicle, planet, ExponentialAtmosphere(RHO0, HR))
-    assert rei.relative_defect < 1e-3
+    rei = reintegrate(ph, DYN, vehicle, planet, ExponentialAtmosphere(RHO0, HR), method=method)
+    # the controls flown as the transcription represents them (Hermite–Simpson: the quadratic through
+    # each interval's points): 54 m / 6.2e-6 of the range at 40 intervals, 3.5 m at 100; linearly
+    # between the points 1,586 m (1.8e-4) and 266 m (measured)
+    assert rei.relative_defect < (1e-4 if method == "hermite-simpson" else 1e-3)
     return res, rei
 
 

@@ -144,9 +144,10 @@ def mesh_masses(study: xv.XVStudy, parameters: dict) -> dict:
     return {c.item.name: float(c.item.mass) for c in rows}
 
 
-def _reintegrate(result, study, models, planet, atmosphere) -> tuple[Reintegration, ...]:
-    """Both phases flown by the simulator (DOP853) with the optimal α, bank, throttle and elevon, the
-    aerodynamics and propulsion of the optimum's vehicle (the NLP's surfaces, as numbers)."""
+def _reintegrate(result, study, models, planet, atmosphere, method) -> tuple[Reintegration, ...]:
+    """Both phases flown by the simulator (DOP853) with the optimal α, bank, throttle and elevon as the
+    transcription ``method`` represents them, the aerodynamics and propulsion of the optimum's vehicle
+    (the NLP's surfaces, as numbers)."""
     from reentry.trajectory import VehicleModel
     from reentry.trajectory.vehicle import Propulsion
 
@@ -168,7 +169,9 @@ def _reintegrate(result, study, models, planet, atmosphere) -> tuple[Reintegrati
     for ph in result.phases:
         model = VehicleModel(float(ph.states["mass"][0]), 1.0, aero, engines, name="xv")
         out.append(
-            reintegrate(ph, dyn, model, planet, atmosphere, "point_mass", True, 1e-9, ("elevon",), True)
+            reintegrate(
+                ph, dyn, model, planet, atmosphere, "point_mass", True, 1e-9, ("elevon",), True, method
+            )
         )
     return tuple(out)
 
@@ -202,10 +205,10 @@ def run_codesign(
     result, steps, converged = solve_xv(study, models, planet, opts)
     p = dict(result.parameters)
     numeric = {k: float(v) for k, v in xv.masses(study, models, p, np)[0].items()}
-    rei = _reintegrate(result, study, models, planet, atmosphere) if result.success else ()
+    rei = _reintegrate(result, study, models, planet, atmosphere, method) if result.success else ()
     if result.success or converged is None:
         converged, earlier = None, ()
     else:
-        earlier = _reintegrate(converged, study, models, planet, atmosphere)
+        earlier = _reintegrate(converged, study, models, planet, atmosphere, method)
     return CodesignRun(result, study, xv.geometry_of(p), numeric, mesh_masses(study, p), rei, tuple(steps),
                        converged, earlier)  # fmt: skip

@@ -165,8 +165,9 @@ def run_trajopt(
     if result.success:
         smooth = VehicleModel(fi.model.mass, fi.model.reference_area, model.aero.numpy, name=fi.model.name)
         rei = reintegrate(
-            ph, model.dynamics, smooth, fi.planet, fi.atmosphere, fi.options.gravity, fi.options.rotation
-        )
+            ph, model.dynamics, smooth, fi.planet, fi.atmosphere, fi.options.gravity, fi.options.rotation,
+            method=opts.method,
+        )  # fmt: skip
     i = int(np.argmax(guided.speed <= lim.final_speed)) if np.any(guided.speed <= lim.final_speed) else -1
     _, cr = downrange_crossrange(
         e.longitude, e.latitude, e.heading, ph.states["longitude"][-1], ph.states["latitude"][-1],
