@@ -39,7 +39,7 @@ from reentry.trajectory.kernels import (
     law_command_call,
     law_command_sc,
     law_state,
-    node_time,
+    node_time_near,
     state_trig,
 )
 
@@ -256,7 +256,7 @@ def _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, wor
     rejected, calls = False, 0
     # the piecewise-linear tables put kinks in the right-hand side, which an error estimate across one
     # rejects: the first trial ends at the next node when its crossing, extrapolated from K[0], is inside
-    tau = node_time(y, K[0], d, fac)
+    tau = node_time_near(y, K[0], d, fac, w)
     if NODE_MIN_FRACTION * h_abs < tau < h_abs:
         h_abs = tau
     while True:
@@ -337,9 +337,11 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
         calls += c
         if t_new < t:
             return n_out, -1, calls
+        # the law state at the step's end: the accepted trial's last stage, at y_new, commanded the law
+        # there (its new state in w[3:6], before the dense output's stages and the outputs overwrite it)
+        new0, new1, new2 = w[3], w[4], w[5]
         h = t_new - t
-        r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y_new, d, fac)
-        g_new = _stop_values(alt, v, mach, limits[0], limits[1], limits[2], limits[3])
+        g_new = _stops(y_new, d, fac, limits)
         finished = t_new >= t_max
         if any_crossed(g_old, g_new) or finished or i_out * output_step < t_new:
             dense_coefficients(t, h, y, y_new, f_old, K, tab, d, w, fac, F, work, f)
@@ -357,8 +359,7 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
             return n_out, code, calls
         g_old = g_new
         # the law state advances once per accepted step, at its end
-        law_command_call(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)
-        w[0], w[1], w[2] = w[3], w[4], w[5]
+        w[0], w[1], w[2] = new0, new1, new2
         t = t_new
         y[:] = y_new
         K[0] = K[12]

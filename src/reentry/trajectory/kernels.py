@@ -341,13 +341,13 @@ def derivative_sc(y, r, v, m, rho, mach, alpha, sb, cb, d, w, fac, trig, out):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _time_to_node(x, rate, d, o, n):
+def _time_to_node(x, rate, d, o, n, w, k):
     """time [s] for x, moving at ``rate``, to reach the next node of the axis d[o:o+n] ahead of it (inf
-    when none is ahead)"""
+    when none is ahead); the interval found from the hint w[k] (:func:`_find_near`)"""
     if rate > 0.0:
         if x >= d[o + n - 1]:
             return math.inf
-        j = 0 if x < d[o] else _find(x, d, o, n) + 1
+        j = 0 if x < d[o] else _find_near(x, d, o, n, w, k) + 1
         return (d[o + j] - x) / rate
     if rate < 0.0:
         if x <= d[o]:
@@ -355,7 +355,7 @@ def _time_to_node(x, rate, d, o, n):
         if x > d[o + n - 1]:
             j = n - 1
         else:
-            j = _find(x, d, o, n)
+            j = _find_near(x, d, o, n, w, k)
             j = j if d[o + j] < x else j - 1
         return (d[o + j] - x) / rate if j >= 0 else math.inf
     return math.inf
@@ -368,6 +368,14 @@ def node_time(y, f, d, fac):
     (speed, Mach or altitude; its α too), the drag-tracking reference (speed) and the law's and the
     vehicle's aerodynamic tables (Mach, α; α as the schedule's α_ref, the vehicle's α axis only where
     the law flies α_ref itself). The right-hand side has a kink there; inf when none is ahead."""
+    return node_time_near(y, f, d, fac, law_state(d))
+
+
+@njit(cache=True, error_model="numpy")
+def node_time_near(y, f, d, fac, w):
+    """:func:`node_time` with the tables' intervals walked from the hints of the flight's work array
+    ``w`` (updated; the same intervals, so the same time, as the bisections of :func:`_find`); the
+    law's aerodynamic tables skipped where they are the vehicle's (:data:`SAME_AERO`: the same nodes)"""
     if d[PLANAR] != 0.0:
         v, v_dot, h, h_dot = y[2], f[2], y[1], f[1]
     else:
@@ -383,26 +391,30 @@ def node_time(y, f, d, fac):
     var, n = d[o + L_VAR], int(d[o + L_NP])
     x, x_dot = (v, v_dot) if var == 0.0 else ((mach, mach_dot) if var == 1.0 else (h, h_dot))
     p = o + L_DATA
-    tau = _time_to_node(x, x_dot, d, p, n)
-    # α_ref and its rate on the schedule's interval
+    tau = _time_to_node(x, x_dot, d, p, n, w, H_SCHED)
+    # α_ref and its rate on the schedule's interval (interp1's value, from the same interval)
     if x <= d[p] or x >= d[p + n - 1]:
         alpha0, alpha_dot = interp1(x, d, p, p + n, n), 0.0
     else:
-        j = _find(x, d, p, n)
+        j = _find_near(x, d, p, n, w, H_SCHED)
         slope = (d[p + n + j + 1] - d[p + n + j]) / (d[p + j + 1] - d[p + j])
-        alpha0, alpha_dot = interp1(x, d, p, p + n, n), slope * x_dot
+        alpha0, alpha_dot = d[p + n + j] + (x - d[p + j]) * slope, slope * x_dot
     oa, nm, na = int(d[AERO_AT]), int(d[AERO_NM]), int(d[AERO_NA])
-    tau = min(tau, _time_to_node(mach, mach_dot, d, oa, nm))
+    tau = min(tau, _time_to_node(mach, mach_dot, d, oa, nm, w, H_AERO_M))
     tracking = d[o + L_KIND] == DRAG_TRACKING
-    if not tracking or d[o + L_GAINS + 2] == 0.0:
-        tau = min(tau, _time_to_node(alpha0, alpha_dot, d, oa + nm, na))
+    alpha_nodes = not tracking or d[o + L_GAINS + 2] == 0.0
+    if alpha_nodes:
+        tau = min(tau, _time_to_node(alpha0, alpha_dot, d, oa + nm, na, w, H_AERO_A))
     if tracking:
         nr = int(d[o + L_NR])
         ref = p + 3 * n
-        tau = min(tau, _time_to_node(v, v_dot, d, ref, nr))
+        tau = min(tau, _time_to_node(v, v_dot, d, ref, nr, w, H_REF))
         ol, lm, la = ref + 3 * nr, int(d[o + L_NM]), int(d[o + L_NA])
-        tau = min(tau, _time_to_node(mach, mach_dot, d, ol, lm))
-        tau = min(tau, _time_to_node(alpha0, alpha_dot, d, ol + lm, la))
+        same = d[SAME_AERO] != 0.0
+        if not same:
+            tau = min(tau, _time_to_node(mach, mach_dot, d, ol, lm, w, H_LAW_M))
+        if not (same and alpha_nodes):
+            tau = min(tau, _time_to_node(alpha0, alpha_dot, d, ol + lm, la, w, H_LAW_A))
     return tau
 
 
