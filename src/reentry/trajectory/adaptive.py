@@ -46,6 +46,11 @@ from reentry.trajectory.kernels import (
 #: a trial step is cut to end at the predicted crossing of a table node (:func:`.kernels.node_time`) when
 #: that falls within the step, beyond this fraction of it (a kink at a step's very start costs nothing)
 NODE_MIN_FRACTION = 1e-3
+#: a cut step shorter than this fraction of the step proposed before the cut (the step ended just short of
+#: the node the previous one was cut at, its crossing extrapolated linearly) is followed by the rest of the
+#: proposed step, not by the controller's at most 10x of the tiny one (003 guided entry: 561 accepted +
+#: 138 rejected steps instead of 621 + 138, the ~6 steps that grew back from each tiny one saved)
+NODE_TINY_FRACTION = 0.02
 
 _EPS4 = 4.0 * np.finfo(float).eps
 _stop_values = njit(cache=True, error_model="numpy")(stop_values)
@@ -257,7 +262,9 @@ def _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, wor
     # the piecewise-linear tables put kinks in the right-hand side, which an error estimate across one
     # rejects: the first trial ends at the next node when its crossing, extrapolated from K[0], is inside
     tau = node_time_near(y, K[0], d, fac, w)
-    if NODE_MIN_FRACTION * h_abs < tau < h_abs:
+    h_pre = h_abs
+    cut = NODE_MIN_FRACTION * h_abs < tau < h_abs
+    if cut:
         h_abs = tau
     while True:
         # written so that a NaN step (from a NaN error estimate) also ends the loop as a failure
@@ -272,7 +279,10 @@ def _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, wor
             factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** (-1.0 / 8.0))
             if rejected:
                 factor = min(1.0, factor)
-            return t_new, h_abs * factor, calls
+            h_next = h_abs * factor
+            if cut and not rejected and h_abs < NODE_TINY_FRACTION * h_pre:
+                h_next = max(h_next, h_pre - h_abs)
+            return t_new, h_next, calls
         # a non-finite error estimate (NaN state or forces) shrinks the step like a large error
         h_abs *= max(0.2, 0.9 * err ** (-1.0 / 8.0)) if np.isfinite(err) else 0.2
         rejected = True
