@@ -75,7 +75,9 @@ ATM_H0, ATM_DH, ATM_N, ATM_LOG_RHO, ATM_SOUND = range(7, 12)
 AERO_NM, AERO_NA, AERO_AT, LAW_AT = range(12, 16)
 #: 1 when the law's aerodynamic tables are the vehicle's (its C_L, C_D at the flown Mach and α are reused)
 SAME_AERO = 16
-HEADER = 17
+#: offset of the atmosphere's density at its nodes, exp(ln ρ) (:func:`air`)
+ATM_RHO = 17
+HEADER = 18
 # Layout of the work array ``w`` of a flight (:func:`law_state`): the law state frozen over the step
 # (3) and the new one (3); the Mach number, α and (C_L, C_D) of the law's last table lookup; the table
 # intervals found by the last lookup on each axis (hints: the next lookup starts there and walks, a step
@@ -196,15 +198,30 @@ def _bilinear_cell(x, y, d, o, nx, ny, i, j):
     return a, b
 
 
+#: largest |x| for which :func:`air` takes exp(x) as its Taylor polynomial to x⁵ (error x⁶/720 < 6e-18)
+EXP_SMALL = 4e-3
+
+
 @njit(cache=True, inline="always", error_model="numpy")
 def air(h, d):
-    """(ρ [kg/m³], a [m/s]) at altitude h [m]: ln ρ and a linear on the uniform table, clamped"""
+    """(ρ [kg/m³], a [m/s]) at altitude h [m]: ln ρ and a linear on the uniform table, clamped. ρ is the
+    node's density times exp(x), x = frac Δln ρ, by its Taylor polynomial where |x| <= :data:`EXP_SMALL`
+    (5 m cells: |x| < 1e-3 below ~150 km): no library call on the stages' chain of dependent operations
+    (the same ρ to rounding, ~2e-16; the sum ln ρ_i + x of the library form rounds at ~1e-15)"""
     n = int(d[ATM_N])
-    s = min(max((h - d[ATM_H0]) / d[ATM_DH], 0.0), n - 1.0)
+    s = min(max((h - d[ATM_H0]) * (1.0 / d[ATM_DH]), 0.0), n - 1.0)
     i = min(int(s), n - 2)
     frac = s - i
     lr, sa = int(d[ATM_LOG_RHO]) + i, int(d[ATM_SOUND]) + i
-    return math.exp(d[lr] + frac * (d[lr + 1] - d[lr])), d[sa] + frac * (d[sa + 1] - d[sa])
+    x = frac * (d[lr + 1] - d[lr])
+    if abs(x) <= EXP_SMALL:
+        x2 = x * x
+        rho = d[int(d[ATM_RHO]) + i] * (
+            (1.0 + x) + x2 * ((0.5 + x * (1.0 / 6.0)) + x2 * (1.0 / 24.0 + x * (1.0 / 120.0)))
+        )
+    else:
+        rho = math.exp(d[lr] + x)
+    return rho, d[sa] + frac * (d[sa + 1] - d[sa])
 
 
 @njit(cache=True, inline="always", error_model="numpy")

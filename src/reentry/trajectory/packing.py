@@ -7,6 +7,7 @@ import numpy as np
 
 from reentry.trajectory.kernels import (
     ATM_H0,
+    ATM_RHO,
     HEADER,
     L_DATA,
     L_GAINS,
@@ -46,6 +47,8 @@ def pack(sysp, atm, aero, law: CompiledLaw) -> FloatArray:
     lh[L_NM], lh[L_NA] = lm.size, la.size
     parts = [head, log_rho, sound, am, aa, cl.ravel(), cd.ravel(), lh, law.points, law.alpha, law.bank]
     parts += [law.reference.ravel(), lm, la, lcl.ravel(), lcd.ravel()]
+    head[ATM_RHO] = sum(np.asarray(x).size for x in parts)
+    parts.append(np.exp(np.asarray(log_rho, float)))
     return np.ascontiguousarray(np.concatenate([np.asarray(x, float).ravel() for x in parts]))
 
 
