@@ -32,6 +32,12 @@ from scipy.integrate import DOP853
 
 from reentry.trajectory.events import crossed, stop_values
 from reentry.trajectory.kernels import (
+    DRAG_TRACKING,
+    L_KIND,
+    LAW_AT,
+    PLANAR,
+    W_HOLD,
+    W_MARGIN,
     air_data,
     borrowed,
     derivative_sc,
@@ -184,16 +190,19 @@ def dense_at(t, t_old, h, y_old, F, out):
 
 
 @njit(cache=True, error_model="numpy")
-def _g(t, j, t_old, h, y_old, F, d, fac, limits, work):
+def _g(t, j, t_old, h, y_old, F, d, fac, limits, work, w):
     dense_at(t, t_old, h, y_old, F, work)
-    _, _, _, v, _, _, _, alt, _, mach = air_data(work, d, fac)
+    r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(work, d, fac)
+    if j == 4:
+        law_command_call(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)
+        return w[W_MARGIN]
     return _stop_values(alt, v, mach, limits[0], limits[1], limits[2], limits[3])[j]
 
 
 @njit(cache=True, error_model="numpy")
-def brent_root(j, a, b, fa, fb, t_old, h, y_old, F, d, fac, limits, work):
-    """Zero of stop function j of the dense output in [a, b] (fa, fb of opposite signs or fb = 0),
-    Brent's method to |Δt| ≤ 4 ε (1 + |t|)"""
+def brent_root(j, a, b, fa, fb, t_old, h, y_old, F, d, fac, limits, work, w):
+    """Zero of stop function j (4: drag tracking's capture margin, ``W_MARGIN``) of the dense output in
+    [a, b] (fa, fb of opposite signs or fb = 0), Brent's method to |Δt| ≤ 4 ε (1 + |t|)"""
     if fb == 0.0:
         return b
     c, fc = a, fa
@@ -228,7 +237,7 @@ def brent_root(j, a, b, fa, fb, t_old, h, y_old, F, d, fac, limits, work):
             dx = e = m
         a, fa = b, fb
         b += dx if abs(dx) > tol else (tol if m > 0 else -tol)
-        fb = _g(b, j, t_old, h, y_old, F, d, fac, limits, work)
+        fb = _g(b, j, t_old, h, y_old, F, d, fac, limits, work, w)
     return b
 
 
@@ -289,12 +298,14 @@ def _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, wor
 
 
 @njit(cache=True, error_model="numpy")
-def _stop_in_step(g_old, g_new, t_old, h, y_old, F, d, fac, limits, work):
+def _stop_in_step(g_old, g_new, t_old, h, y_old, F, d, fac, limits, work, w):
     """(t_stop, code) of the earliest stop crossed over the step, code 0 when none"""
     t_stop, code = t_old + h, 0
     for j in range(4):
         if _crossed(g_old[j], g_new[j]):
-            tj = brent_root(j, t_old, t_old + h, g_old[j], g_new[j], t_old, h, y_old, F, d, fac, limits, work)
+            tj = brent_root(
+                j, t_old, t_old + h, g_old[j], g_new[j], t_old, h, y_old, F, d, fac, limits, work, w
+            )
             if code == 0 or tj < t_stop:
                 t_stop, code = tj, j + 1
     return t_stop, code
@@ -311,16 +322,47 @@ def fly(y0, t_max, output_step, rtol, atol, d, fac, limits, tab):
     bufs[1] = y0
     w = law_state(d)
     n_out, code, calls = _fly_loop(
-        t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w, ts, ys, ctl
+        t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w, ts, ys, ctl, np.zeros(2)
     )
     return ts[:n_out], ys[:, :n_out], ctl[:, :n_out], code, calls
 
 
 @njit(cache=True, error_model="numpy")
-def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w, ts, ys, ctl):
+def _hold_capture(y, d, fac, w):
+    """Before drag tracking's capture (the latch open at y): hold it open at every command (``W_HOLD``)
+    and return the condition's margin at y (< 0); otherwise (another law, or captured) 0, nothing held"""
+    if d[int(d[LAW_AT]) + L_KIND] != DRAG_TRACKING or w[0] != 0.0:
+        return 0.0
+    r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y, d, fac)
+    law_command_call(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)
+    if w[3] != 0.0:
+        return 0.0
+    w[W_HOLD] = 1.0
+    return w[W_MARGIN]
+
+
+@njit(cache=True, error_model="numpy")
+def _capture_margin(y, d, fac, w):
+    """the capture condition's margin at y, the latch free for this command (held again after it)"""
+    r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y, d, fac)
+    w[W_HOLD] = 0.0
+    law_command_call(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)
+    w[W_HOLD] = 1.0
+    return w[W_MARGIN] if w[3] == 0.0 else max(w[W_MARGIN], 0.0)
+
+
+@njit(cache=True, error_model="numpy")
+def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w, ts, ys, ctl, prof):
     """:func:`fly`'s steps on its arrays (alive in its frame, borrowed here: :func:`.kernels.borrowed`):
     stages K, dense output F, bufs (5, n): work, y (the initial state), y_new, f_old, f; the work array w;
-    the outputs. Returns (outputs, stop code, RHS calls)."""
+    the outputs; ``prof``: accepted steps, rejected trials, then the speed at each accepted step's end
+    while there is room. Returns (outputs, stop code, RHS calls).
+
+    Drag tracking's capture latch (closed at a step's end where a_D and ḣ reach their capture levels;
+    the reference tests the condition at every stage, so a step across it is rejected down to ~1e-4 s:
+    003, ~50 trials) is held open at the stages before the capture, the condition tested at each step's
+    end; where it holds there, the crossing of its margin is located on the step's dense output (Brent,
+    4 ε), the step ends there and the latch closes."""
     K, F, bufs, w, d, limits = (
         borrowed(K),
         borrowed(F),
@@ -334,7 +376,9 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
     tab = (borrowed(a), borrowed(b), borrowed(c), borrowed(e3), borrowed(e5), borrowed(dd), borrowed(a_x))
     tab = (*tab, borrowed(c_x), borrowed(b_row))
     work, y, y_new, f_old, f = bufs[0], bufs[1], bufs[2], bufs[3], bufs[4]
-    n_max = ts.size
+    prof = borrowed(prof)
+    n_max, n_prof = ts.size, prof.size
+    m_old = _hold_capture(y, d, fac, w)
     _stage(y, d, w, fac, f)
     K[0] = f
     _record_once(int(0), 0.0, y, d, w, fac, ts, ys, ctl)  # noqa: UP018, RUF046  (no Literal: one compile)
@@ -345,18 +389,29 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
         f_old[:] = K[0]
         t_new, h_abs, c = _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, work, f)
         calls += c
+        prof[0] += 1.0
+        prof[1] += c // 12 - 1
         if t_new < t:
             return n_out, -1, calls
         # the law state at the step's end: the accepted trial's last stage, at y_new, commanded the law
         # there (its new state in w[3:6], before the dense output's stages and the outputs overwrite it)
         new0, new1, new2 = w[3], w[4], w[5]
+        hold = w[W_HOLD] != 0.0
+        m_new = _capture_margin(y_new, d, fac, w) if hold else 0.0
+        capture = hold and m_new >= 0.0
         h = t_new - t
         g_new = _stops(y_new, d, fac, limits)
         finished = t_new >= t_max
-        if any_crossed(g_old, g_new) or finished or i_out * output_step < t_new:
+        if any_crossed(g_old, g_new) or finished or capture or i_out * output_step < t_new:
             dense_coefficients(t, h, y, y_new, f_old, K, tab, d, w, fac, F, work, f)
             calls += 3
-            t_stop, code = _stop_in_step(g_old, g_new, t, h, y, F, d, fac, limits, work)
+            t_stop, code = _stop_in_step(g_old, g_new, t, h, y, F, d, fac, limits, work, w)
+            if capture:
+                tau = brent_root(int(4), t, t_new, m_old, m_new, t, h, y, F, d, fac, limits, work, w)  # noqa: UP018, RUF046
+                capture = code == 0 or tau < t_stop
+                if capture:
+                    # the step ends at the capture, before any stop or the time limit
+                    t_stop, code, finished = tau, 0, False
             while i_out * output_step < t_stop - 1e-12 * max(1.0, t_stop) and n_out < n_max - 1:
                 dense_at(i_out * output_step, t, h, y, F, work)
                 _record(int(n_out), i_out * output_step, work, d, w, fac, ts, ys, ctl)
@@ -367,7 +422,22 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
                 n_out += 1
         if code or finished:
             return n_out, code, calls
+        if capture:
+            # the state at the capture; the law there with the latch free, then closed
+            dense_at(t_stop, t, h, y, F, y_new)
+            t_new, g_new = t_stop, _stops(y_new, d, fac, limits)
+            r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y_new, d, fac)
+            w[W_HOLD] = 0.0
+            law_command_call(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)
+            new0, new1, new2 = 1.0, w[4], w[5]
+            w[0], w[1], w[2] = new0, new1, new2
+            _stage(y_new, d, w, fac, f)
+            K[12] = f
+            calls += 1
+        m_old = m_new
         g_old = g_new
+        if int(prof[0]) + 1 < n_prof:
+            prof[int(prof[0]) + 1] = y_new[3] if d[PLANAR] == 0.0 else y_new[2]
         # the law state advances once per accepted step, at its end
         w[0], w[1], w[2] = new0, new1, new2
         t = t_new
@@ -390,30 +460,21 @@ def any_crossed(g_old, g_new):
 
 
 def step_profile(y0, d, limits, t_max, rtol, atol) -> tuple[int, int, np.ndarray]:
-    """(accepted steps, rejected trials, speed [m/s] at every accepted step's end) of :func:`fly`'s flight,
-    its step loop driven from Python with the same compiled pieces (for benchmarks and tests that count
-    what the integrator does; :func:`fly` itself returns only the RHS calls)."""
-    from reentry.trajectory.kernels import command
+    """(accepted steps, rejected trials, speed [m/s] at every accepted step's end but the last) of
+    :func:`fly`'s flight at output step ``t_max`` (for benchmarks and tests that count what the
+    integrator does; :func:`fly` itself returns only the RHS calls)."""
+    prof = _profile(y0, t_max, rtol, atol, d, (1.0, 1.0, 1.0), limits, tableau())
+    acc = int(prof[0])
+    return acc, int(prof[1]), prof[2 : 2 + acc - 1].copy()
 
-    tab, fac, n = tableau(), (1.0, 1.0, 1.0), y0.size
+
+@njit(cache=True, error_model="numpy")
+def _profile(y0, t_max, rtol, atol, d, fac, limits, tab):
+    n = y0.size
+    ts, ys, ctl = np.empty(3), np.empty((n, 3)), np.empty((2, 3))
+    K, F, bufs = np.empty((16, n)), np.empty((7, n)), np.empty((5, n))
+    bufs[1] = y0
     w = law_state(d)
-    big, work, y, y_new, f = np.empty((16, n)), np.empty(n), y0.copy(), np.empty(n), np.empty(n)
-    stage(y, d, w, fac, f)
-    big[0] = f
-    h = initial_step(y, f, t_max, d, w, fac, rtol, atol, work)
-    t, acc, rej, speeds = 0.0, 0, 0, []
-    g_old = _stops(y, d, fac, limits)
-    while t < t_max:
-        t_new, h, c = _accepted_step(t, y, h, t_max, big, tab, d, w, fac, rtol, atol, y_new, work, f)
-        acc, rej = acc + 1, rej + c // 12 - 1
-        g_new = _stops(y_new, d, fac, limits)
-        if t_new < t or any_crossed(g_old, g_new):
-            break
-        r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y_new, d, fac)
-        command(d, w, r, lon, lat, v, gam, psi, m, alt, rho, mach)  # the law state advances
-        w[0], w[1], w[2] = w[3], w[4], w[5]
-        t, g_old = t_new, g_new
-        y[:] = y_new
-        big[0] = big[12]
-        speeds.append(v)
-    return acc, rej, np.array(speeds)
+    prof = np.zeros(2 + int(1e6))
+    _fly_loop(t_max, t_max, rtol, atol, d, fac, limits, tab, K, F, bufs, w, ts, ys, ctl, prof)
+    return prof

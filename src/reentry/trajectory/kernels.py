@@ -84,7 +84,11 @@ HEADER = 18
 # or two along a trajectory, instead of bisecting)
 W_MACH, W_ALPHA, W_CL, W_CD = 6, 7, 8, 9
 H_AERO_M, H_AERO_A, H_LAW_M, H_LAW_A, H_SCHED, H_REF = range(10, 16)
-W_SIZE = 16
+# drag tracking's capture: W_HOLD (1: the latch held open at every command, its condition not tested: the
+# adaptive path's stages before the capture, which it locates on the dense output) and W_MARGIN (the
+# condition's margin at the last command, min(a_D - capture drag, ḣ - ḣ_ref): captured when >= 0)
+W_HOLD, W_MARGIN = 16, 17
+W_SIZE = 18
 # law block, from D[LAW_AT]: kind, variable, points, reference rows, gains (13), normal (3), state0 (3),
 # law-aero sizes, then points, α, σ, reference speed, drag, slope, law-aero Mach, α, C_L, C_D
 L_KIND, L_VAR, L_NP, L_NR, L_GAINS, L_NORMAL, L_STATE0, L_NM, L_NA, L_DATA = 0, 1, 2, 3, 4, 17, 20, 23, 24, 25
@@ -509,7 +513,8 @@ def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig
     alpha = alpha0 + k_a * (a_d - a_ref)
     w[W_ALPHA] = alpha0 if alpha == alpha0 else math.nan  # the coefficients are those at α0
     ratio = min(max(ldv_cmd / (ld if ld > 0 else 1e-9), -1.0), 1.0)
-    tracking = w[0] != 0.0 or (a_d >= entry_drag and hdot >= hdot_ref)
+    w[W_MARGIN] = min(a_d - entry_drag, hdot - hdot_ref)
+    tracking = w[0] != 0.0 or (w[W_HOLD] == 0.0 and a_d >= entry_drag and hdot >= hdot_ref)
     w[3] = 1.0 if tracking else 0.0
     on = tracking and v >= d[ref]
     sign = 1.0
