@@ -82,29 +82,37 @@ def stage(y, d, w, fac, out):
 
 #: :func:`stage` as a called function (compiled once) for the sites off the trial-step loop: inlining
 #: the whole law and equations at every site multiplied the compile time
-_stage = njit(cache=True, error_model="numpy")(stage.py_func)
+_stage = njit(cache=True, error_model="numpy", _nrt=False)(stage.py_func)
 
 
-@njit(cache=True, error_model="numpy")
-def _rms(x, scale):
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _rms(x, y0, rtol, atol):
+    """RMS of x / (atol + |y0| rtol)"""
     s = 0.0
     for i in range(x.size):
-        s += (x[i] / scale[i]) ** 2
+        s += (x[i] / (atol + abs(y0[i]) * rtol)) ** 2
     return math.sqrt(s / x.size)
 
 
-@njit(cache=True, error_model="numpy")
-def initial_step(y0, f0, t_max, d, w, fac, rtol, atol, work):
-    """Hairer's initial step (SciPy's ``select_initial_step``, order 7)"""
-    scale = atol + np.abs(y0) * rtol
-    d0, d1 = _rms(y0, scale), _rms(f0, scale)
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _rms_diff(x, x0, y0, rtol, atol):
+    """RMS of (x − x0) / (atol + |y0| rtol)"""
+    s = 0.0
+    for i in range(x.size):
+        s += ((x[i] - x0[i]) / (atol + abs(y0[i]) * rtol)) ** 2
+    return math.sqrt(s / x.size)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def initial_step(y0, f0, t_max, d, w, fac, rtol, atol, work, f1):
+    """Hairer's initial step (SciPy's ``select_initial_step``, order 7); work, f1: buffers"""
+    d0, d1 = _rms(y0, y0, rtol, atol), _rms(f0, y0, rtol, atol)
     h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
     h0 = min(h0, t_max)
-    f1 = np.empty_like(y0)
     for i in range(y0.size):
         work[i] = y0[i] + h0 * f0[i]
     _stage(work, d, w, fac, f1)
-    d2 = _rms(f1 - f0, scale) / h0
+    d2 = _rms_diff(f1, f0, y0, rtol, atol) / h0
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = max(1e-6, h0 * 1e-3)
     else:
@@ -112,7 +120,7 @@ def initial_step(y0, f0, t_max, d, w, fac, rtol, atol, work):
     return min(100.0 * h0, h1, t_max)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _combine(K, coef, row, s, y, h, out):
     """out = y + h Σ_j<s coef[row, j] K[j]"""
     for i in range(y.size):
@@ -122,7 +130,7 @@ def _combine(K, coef, row, s, y, h, out):
         out[i] = y[i] + acc * h
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def try_step(t, y, h, K, tab, d, w, fac, rtol, atol, y_new, work, f):
     """One DOP853 trial step from (t, y) with K[0] = f(y): y_new, K[12] = f(y_new); the error norm"""
     a, b, e3, e5 = tab[0], tab[1], tab[3], tab[4]
@@ -153,7 +161,7 @@ def try_step(t, y, h, K, tab, d, w, fac, rtol, atol, y_new, work, f):
     return abs(h) * e5n / math.sqrt((e5n + 0.01 * e3n) * n)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def dense_coefficients(t_old, h, y_old, y, f_old, K, tab, d, w, fac, F, work, f):
     """The 7 rows F of the dense output over the last step (three extra stages into K[13:16])"""
     dd, a_x = tab[5], tab[6]
@@ -176,7 +184,7 @@ def dense_coefficients(t_old, h, y_old, y, f_old, K, tab, d, w, fac, F, work, f)
             F[3 + r, i] = h * acc
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def dense_at(t, t_old, h, y_old, F, out):
     """the dense output at t (SciPy's Dop853DenseOutput)"""
     x = (t - t_old) / h
@@ -189,7 +197,7 @@ def dense_at(t, t_old, h, y_old, F, out):
         out[i] = acc + y_old[i]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _g(t, j, t_old, h, y_old, F, d, fac, limits, work, w):
     dense_at(t, t_old, h, y_old, F, work)
     r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(work, d, fac)
@@ -199,7 +207,7 @@ def _g(t, j, t_old, h, y_old, F, d, fac, limits, work, w):
     return _stop_values(alt, v, mach, limits[0], limits[1], limits[2], limits[3])[j]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def brent_root(j, a, b, fa, fb, t_old, h, y_old, F, d, fac, limits, work, w):
     """Zero of stop function j (4: drag tracking's capture margin, ``W_MARGIN``) of the dense output in
     [a, b] (fa, fb of opposite signs or fb = 0), Brent's method to |Δt| ≤ 4 ε (1 + |t|)"""
@@ -262,7 +270,7 @@ def _record_once(k, t, y, d, w, fac, ts, ys, ctl):
     ctl[0, k], ctl[1, k] = law_command_call(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, work, f):
     """SciPy's step-size loop: (t_new, next |h|, RHS calls), t_new < t when the step became too small;
     the first trial cut to end on a table node (:data:`NODE_MIN_FRACTION`)"""
@@ -297,7 +305,7 @@ def _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, wor
         rejected = True
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _stop_in_step(g_old, g_new, t_old, h, y_old, F, d, fac, limits, work, w):
     """(t_stop, code) of the earliest stop crossed over the step, code 0 when none"""
     t_stop, code = t_old + h, 0
@@ -327,7 +335,7 @@ def fly(y0, t_max, output_step, rtol, atol, d, fac, limits, tab):
     return ts[:n_out], ys[:, :n_out], ctl[:, :n_out], code, calls
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _hold_capture(y, d, fac, w):
     """Before drag tracking's capture (the latch open at y): hold it open at every command (``W_HOLD``)
     and return the condition's margin at y (< 0); otherwise (another law, or captured) 0, nothing held"""
@@ -341,7 +349,7 @@ def _hold_capture(y, d, fac, w):
     return w[W_MARGIN]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _capture_margin(y, d, fac, w):
     """the capture condition's margin at y, the latch free for this command (held again after it)"""
     r, lon, lat, v, gam, psi, m, alt, rho, mach = air_data(y, d, fac)
@@ -351,7 +359,7 @@ def _capture_margin(y, d, fac, w):
     return w[W_MARGIN] if w[3] == 0.0 else max(w[W_MARGIN], 0.0)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w, ts, ys, ctl, prof):
     """:func:`fly`'s steps on its arrays (alive in its frame, borrowed here: :func:`.kernels.borrowed`):
     stages K, dense output F, bufs (5, n): work, y (the initial state), y_new, f_old, f; the work array w;
@@ -380,13 +388,13 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
     n_max, n_prof = ts.size, prof.size
     m_old = _hold_capture(y, d, fac, w)
     _stage(y, d, w, fac, f)
-    K[0] = f
+    _copy(K[0], f)
     _record_once(int(0), 0.0, y, d, w, fac, ts, ys, ctl)  # noqa: UP018, RUF046  (no Literal: one compile)
-    h_abs = initial_step(y, f, t_max, d, w, fac, rtol, atol, work)
+    h_abs = initial_step(y, f, t_max, d, w, fac, rtol, atol, work, f_old)
     calls, n_out, i_out, t, code = 2, 1, 1, 0.0, 0
     g_old = _stops(y, d, fac, limits)
     while True:
-        f_old[:] = K[0]
+        _copy(f_old, K[0])
         t_new, h_abs, c = _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, work, f)
         calls += c
         prof[0] += 1.0
@@ -432,7 +440,7 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
             new0, new1, new2 = 1.0, w[4], w[5]
             w[0], w[1], w[2] = new0, new1, new2
             _stage(y_new, d, w, fac, f)
-            K[12] = f
+            _copy(K[12], f)
             calls += 1
         m_old = m_new
         g_old = g_new
@@ -441,8 +449,15 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
         # the law state advances once per accepted step, at its end
         w[0], w[1], w[2] = new0, new1, new2
         t = t_new
-        y[:] = y_new
-        K[0] = K[12]
+        _copy(y, y_new)
+        _copy(K[0], K[12])
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _copy(dst, src):
+    """dst[:] = src as a loop (a slice assignment may copy through a temporary, which needs the NRT)"""
+    for i in range(dst.size):
+        dst[i] = src[i]
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -451,7 +466,7 @@ def _stops(y, d, fac, limits):
     return _stop_values(h, v, mach, limits[0], limits[1], limits[2], limits[3])
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def any_crossed(g_old, g_new):
     for j in range(4):
         if _crossed(g_old[j], g_new[j]):

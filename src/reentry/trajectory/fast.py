@@ -79,7 +79,7 @@ def _held_stage(t, y, args, out):
     derivative_held(y, r, lat, v, m, rho, mach, alpha, sb, cb, d, w, fac, out)
 
 
-_rk4_step = njit(cache=True, error_model="numpy")(rk4_step_for(_held_stage))
+_rk4_step = njit(cache=True, error_model="numpy", _nrt=False)(rk4_step_for(_held_stage))
 _stop_values = njit(cache=True, error_model="numpy")(stop_values)
 _crossed = njit(cache=True, error_model="numpy")(crossed)
 _crossing_weight = njit(cache=True, error_model="numpy")(crossing_weight)
@@ -108,7 +108,7 @@ def _fly_one(y0, dt, t_max, out_step, d, limits, fac, heat_k, nose, record):
     return peaks[0], peaks[1], peaks[2], t, y, code, ts[:i_rec], ys[:, :i_rec], ctl[:, :i_rec]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _fly_loop(y, dt, t_max, out_step, d, limits, fac, heat_k, nose, record, bufs, w, ts, ys, ctl):
     """:func:`_fly_one`'s steps on its arrays (alive in its frame, borrowed here: :func:`.kernels.borrowed`):
     y (updated to the end state), bufs (6, n): the RK4 stages, work and new state; w: the work array.

@@ -392,7 +392,7 @@ def node_time(y, f, d, fac):
     return node_time_near(y, f, d, fac, law_state(d))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def node_time_near(y, f, d, fac, w):
     """:func:`node_time` with the tables' intervals walked from the hints of the flight's work array
     ``w`` (updated; the same intervals, so the same time, as the bisections of :func:`_find`); the
@@ -542,7 +542,7 @@ def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig
 
 #: :func:`law_command` as a called function, compiled once for the sites off the hot loops (each inlined
 #: copy of the law costs its compile again)
-law_command_call = njit(cache=True, error_model="numpy")(law_command.py_func)
+law_command_call = njit(cache=True, error_model="numpy", _nrt=False)(law_command.py_func)
 
 
 @njit(cache=True, error_model="numpy")
