@@ -122,7 +122,23 @@ def initial_step(y0, f0, t_max, d, w, fac, rtol, atol, work, f1):
 
 @njit(cache=True, error_model="numpy", _nrt=False)
 def _combine(K, coef, row, s, y, h, out):
-    """out = y + h Σ_j<s coef[row, j] K[j]"""
+    """out = y + h Σ_j<s coef[row, j] K[j], each component summed over j in order; the spherical
+    state's seven sums in registers side by side (the loop over the state outermost kept one serial
+    chain of additions at a time)"""
+    if y.size == 7:
+        a0 = a1 = a2 = a3 = a4 = a5 = a6 = 0.0
+        for j in range(s):
+            c = coef[row, j]
+            a0 += K[j, 0] * c
+            a1 += K[j, 1] * c
+            a2 += K[j, 2] * c
+            a3 += K[j, 3] * c
+            a4 += K[j, 4] * c
+            a5 += K[j, 5] * c
+            a6 += K[j, 6] * c
+        out[0], out[1], out[2], out[3] = y[0] + a0 * h, y[1] + a1 * h, y[2] + a2 * h, y[3] + a3 * h
+        out[4], out[5], out[6] = y[4] + a4 * h, y[5] + a5 * h, y[6] + a6 * h
+        return
     for i in range(y.size):
         acc = 0.0
         for j in range(s):
