@@ -36,11 +36,12 @@ from reentry.trajectory.kernels import (
     L_KIND,
     LAW_AT,
     PLANAR,
+    S_REF,
     W_HOLD,
     W_MARGIN,
     air_data,
     borrowed,
-    derivative_sc,
+    derivative_q,
     law_command,
     law_command_call,
     law_command_sc,
@@ -73,11 +74,12 @@ def tableau() -> tuple:
 @njit(cache=True, inline="always", error_model="numpy")
 def stage(y, d, w, fac, out):
     """dy/dt with the law's command at the state, law state frozen (the bank by its sine and cosine,
-    :func:`.kernels.law_command_sc`)"""
+    :func:`.kernels.law_command_sc`); q S / m as ρ (V² S / 2m), one product after the density on the
+    stage's chain of dependent operations"""
     r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, d, fac)
     trig = state_trig(gam, psi, lat)
     alpha, sb, cb = law_command_sc(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig)
-    derivative_sc(y, r, v, m, rho, mach, alpha, sb, cb, d, w, fac, trig, out)
+    derivative_q(y, r, v, rho * (0.5 * v * v * d[S_REF] / m), mach, alpha, sb, cb, d, w, fac, trig, out)
 
 
 #: :func:`stage` as a called function (compiled once) for the sites off the trial-step loop: inlining
@@ -415,7 +417,7 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
         calls += c
         prof[0] += 1.0
         prof[1] += c // 12 - 1
-        if t_new < t:
+        if not t_new >= t:
             return n_out, -1, calls
         # the law state at the step's end: the accepted trial's last stage, at y_new, commanded the law
         # there (its new state in w[3:6], before the dense output's stages and the outputs overwrite it)
@@ -423,6 +425,10 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
         hold = w[W_HOLD] != 0.0
         m_new = _capture_margin(y_new, d, fac, w) if hold else 0.0
         capture = hold and m_new >= 0.0
+        if capture and not (math.isfinite(m_new) and math.isfinite(m_old)):
+            # margins that cannot bracket a crossing (a non-finite reference): the latch closes at the
+            # step's end, as the reference's does
+            w[W_HOLD], new0, capture = 0.0, 1.0, False
         h = t_new - t
         g_new = _stops(y_new, d, fac, limits)
         finished = t_new >= t_max
@@ -432,7 +438,9 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
             t_stop, code = _stop_in_step(g_old, g_new, t, h, y, F, d, fac, limits, work, w)
             if capture:
                 tau = brent_root(int(4), t, t_new, m_old, m_new, t, h, y, F, d, fac, limits, work, w)  # noqa: UP018, RUF046
-                capture = code == 0 or tau < t_stop
+                if not t <= tau <= t_new:
+                    w[W_HOLD], new0, capture = 0.0, 1.0, False
+                capture = capture and (code == 0 or tau < t_stop)
                 if capture:
                     # the step ends at the capture, before any stop or the time limit
                     t_stop, code, finished = tau, 0, False

@@ -345,6 +345,12 @@ def derivative_sc(y, r, v, m, rho, mach, alpha, sb, cb, d, w, fac, trig, out):
     (:meth:`.system.FlightSystem.forces` for table or constant aerodynamics). Where the law has just
     looked up the same tables at this Mach number and α, its C_L, C_D are used."""
     qs_m = 0.5 * rho * v * v * d[S_REF] / m
+    return derivative_q(y, r, v, qs_m, mach, alpha, sb, cb, d, w, fac, trig, out)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def derivative_q(y, r, v, qs_m, mach, alpha, sb, cb, d, w, fac, trig, out):
+    """:func:`derivative_sc` with q S / m given"""
     if d[SAME_AERO] != 0.0 and mach == w[W_MACH] and alpha == w[W_ALPHA]:
         cl, cd = w[W_CL], w[W_CD]
     else:
@@ -499,12 +505,11 @@ def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig
         mach, alpha0, d, ref + 3 * nr, int(d[o + L_NM]), int(d[o + L_NA]), w, H_LAW_M, H_LAW_A
     )
     w[W_MACH], w[W_ALPHA], w[W_CL], w[W_CD] = mach, alpha0, cl, cd
-    a_d = cd * (0.5 * rho * v * v) * s_ref / m
+    a_d = cd * (rho * (0.5 * v * v * s_ref / m))
     a_ref, dln = interp_near(v, d, ref, ref + nr, nr, w, H_REF, ref + 2 * nr)
     sin_gam, sin_psi, sin_lat, cos_lat = trig[0], trig[2], trig[4], trig[5]
     # reentry.planet.glide_gravity
     g_eff = mu / r**2 - v**2 / r - 2.0 * omega * v * cos_lat * sin_psi - omega**2 * r * cos_lat**2
-    ld = cl / cd if cd > 0 else 0.0
     ldv_ref = g_eff / max(a_ref, 1e-9)
     vdot = -a_ref
     hdot_ref = -scale_h * (dln * vdot - 2.0 * vdot / v)
@@ -512,7 +517,10 @@ def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig
     ldv_cmd = ldv_ref + k_d * (a_d - a_ref) - k_h * (hdot - hdot_ref)
     alpha = alpha0 + k_a * (a_d - a_ref)
     w[W_ALPHA] = alpha0 if alpha == alpha0 else math.nan  # the coefficients are those at α0
-    ratio = min(max(ldv_cmd / (ld if ld > 0 else 1e-9), -1.0), 1.0)
+    # ρ = (L/D)_v,cmd / (L/D) as a product with D/L (1e9 where L/D <= 0, as the quotient by 1e-9 there):
+    # one division fewer after the coefficients on the stages' chain
+    inv_ld = cd / cl if (cd > 0.0 and cl > 0.0) else 1e9
+    ratio = min(max(ldv_cmd * inv_ld, -1.0), 1.0)
     w[W_MARGIN] = min(a_d - entry_drag, hdot - hdot_ref)
     tracking = w[0] != 0.0 or (w[W_HOLD] == 0.0 and a_d >= entry_drag and hdot >= hdot_ref)
     w[3] = 1.0 if tracking else 0.0
