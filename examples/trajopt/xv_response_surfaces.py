@@ -11,18 +11,30 @@ src/reentry/mdo/data/xv_aero_model.json); ``--forces PATH.npz`` keeps the analys
         -o src/reentry/mdo/data/xv_aero_model.json --forces /tmp/xv_forces.npz
 
 Measured (30 samples, 12 held out; inclination mesh 28 fuselage panels around a section, 8 per wing
-chord; panel-method mesh 16 around, 6 per chord, the jump cut on (reentry.aero.PotentialOptions); 2
-shared cores under heavy load): analysis 736 s for the 84 meshes at Table 2's Mach numbers and 1.5, 2,
-fit 522 s for the 120 surfaces; xv_screen dropped none of the 1200 training and 480 held-out cells.
+chord; the panel method on XV_SUBSONIC_MESH's airframe, 24 × 40 hull panels and 6 per chord, the same for
+every vehicle; 2 shared cores, load 4): analysis 371 s for the 84 vehicles' meshes, fit 165 s for the
+120 surfaces; xv_screen dropped none of the 1200 training cells (it would flag 3 of the 480 held-out
+ones, one wide, swept vehicle's at Mach 0.7–0.9, α 4–8°, with a regular lift curve: not failures, so
+the held-out error is on every cell).
 
 - Supersonic (Mach 1.5–6, inclination methods): all 48 of Table 2's and the 24 at 1.5, 2 meet 1e-2;
   L/q 1.3e-4 – 1.2e-3, D/q 4.1e-4 – 6.2e-3 (worst at (0, −8°), Mach 3–4), M/q 4.6e-4 – 3.3e-3.
-- Subsonic and transonic (0.3–1.1, panel method): 8 of 48 meet, all D/q (at (0, 0) and α = 4° from
-  Mach 0.3 to 1.1 except (0, 0) at 0.9, and α = 8° at 1.1); L/q 1.1e-2 – 1.3 (001 Fig. 3's surface,
-  Mach 0.3 at (0, 0): 2.85e-2), D/q 1.2e-3 – 0.22, M/q 2.1e-2 – 0.87; the α = 4° and 8° surfaces of
-  L/q and M/q miss most (0.27 – 1.3). Before the jump cut on union meshes (the panel method's C_p of
-  −1e2 to −1e7 at the wing-root trailing edge against the fuselage side) 2 of 48 met and Fig. 3's
-  surface was at 0.16.
+- Subsonic and transonic (0.3–1.1, panel method): 30 of 48 meet (L/q 11, D/q 10, M/q 9), 11 of the
+  12 at Mach 0.3; L/q 1.7e-3 – 0.11 (001 Fig. 3's surface, Mach 0.3 at (0, 0): 7.3e-3), D/q 2.8e-4 –
+  5.2e-2, M/q 2.2e-3 – 0.44. The misses are at α = 4°, 8° (and D/q at Mach 0.9): 1.1e-2 – 0.11 but
+  M/q at Mach 0.9, α = 4° (0.44, its leave-one-out estimate 2.3e-2, the error spread over the held-out
+  vehicles): the 30-sample fit of surfaces that are now smooth along each input (1-D sweeps).
+- Before, on the family's union mesh (16 around, panel size from the perimeter): 8 of 48 met (D/q
+  only), Fig. 3's surface 2.85e-2, α = 4°, 8° L/q and M/q 0.27 – 1.3. Measured causes, at Mach 0.3,
+  α = 8°, in 1-D sweeps about the box's centre: the hull's along count (length / panel size) changing
+  with w_f, h_f, θ_f (M/q stepped by 0.32 m³ at one change); the union re-triangulating the wing's
+  overlapping strips (M/q 0.19 m³ step in Λ); the wing root's cut through hull stations fixed in x as
+  c_w moved (M/q wobbling 0.05 m³ about a cubic in c_w, with the stations' period); and, with 16 panels
+  around, the base's lower corner edges turning "spanwise" at h_f 0.26 m and shedding a base wake
+  (M/q −0.8 m³). Before the jump cut on union meshes 2 of 48 met and Fig. 3's surface was at 0.16.
+- The elevon on the loft wing (a kink at the hinge, not the family's overlapping strip) is less
+  effective subsonically: the (0, −8°) − (0, 0) increments of L/q, M/q are 0.63 – 0.81 of the family
+  mesh's at Mach 0.3 – 1.1 (mean over the samples), of D/q 0.38 – 0.52.
 
 What made the supersonic surfaces meet 1e-2 (the previous version of this example, 25 samples at Mach
 3–6: D/q 2.6e-2 – 3.6e-1, α = 0 L/q and M/q 1.8e-2 – 4.6e-2): the fuselage's around-section count fixed
@@ -87,12 +99,18 @@ def main() -> None:
     ap.add_argument("--wing-resolution", type=int, default=XVMesh().wing_resolution)
     ap.add_argument("--subsonic-around", type=int, default=XV_SUBSONIC_MESH.around_panels)
     ap.add_argument("--subsonic-wing-resolution", type=int, default=XV_SUBSONIC_MESH.wing_resolution)
+    ap.add_argument(
+        "--airframe-panels", type=int, nargs=2, default=XV_SUBSONIC_MESH.airframe_panels,
+        help="the panel method's airframe: fuselage panels around, along (XVMesh.airframe_panels)",
+    )  # fmt: skip
     ap.add_argument("-o", "--output", default=None, help="write the fitted model (JSON) here")
     ap.add_argument("--forces", default=None, help="keep the analysis here (.npz); reused when it exists")
     args = ap.parse_args()
     meshes = {
         "mesh": XVMesh(args.around, args.wing_resolution),
-        "subsonic_mesh": XVMesh(args.subsonic_around, args.subsonic_wing_resolution),
+        "subsonic_mesh": XVMesh(
+            args.subsonic_around, args.subsonic_wing_resolution, airframe_panels=tuple(args.airframe_panels)
+        ),
     }
 
     t0 = time.perf_counter()
@@ -115,7 +133,7 @@ def main() -> None:
         f"xv_response_surfaces.py: {args.samples} Latin-hypercube samples (seed 3) in {box}, meshes {meshes}"
     )
     f_train, screened = xv_screen(f_train)
-    f_test, screened_test = xv_screen(f_test)
+    _, screened_test = xv_screen(f_test)  # counted only: the held-out error is on every analysed cell
     model = fit_xv_model(train, f_train, LOWER, UPPER, MACH, notes=notes)
     t2 = time.perf_counter()
     print(f"inputs {XV_INPUTS}; {args.samples} samples, {args.held_out} held out; meshes {meshes}")
@@ -123,7 +141,8 @@ def main() -> None:
     cells = screened[0].size
     print(
         f"screened (xv_screen): {int(screened[0].sum())} of {cells * args.samples} training and "
-        f"{int(screened_test[0].sum())} of {cells * args.held_out} held-out (vehicle, Mach, point) cells"
+        f"{int(screened_test[0].sum())} of {cells * args.held_out} held-out (vehicle, Mach, point) cells "
+        "(would be; the held-out error is on all of them)"
     )
     head = f"{'output':>6} {'Mach':>5} {'alpha':>5} {'d_e':>5} {'NMSE':>9} {'std':>9} {'mean':>9}"
     print(f"{head} {'n':>3} {'test':>4}  widths beta_j")

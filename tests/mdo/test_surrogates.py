@@ -307,6 +307,39 @@ def test_fixed_around_count_keeps_the_fuselage_layout():
         XVMesh(18)
 
 
+def test_the_panel_method_airframe_is_the_same_for_every_vehicle():
+    """XV_SUBSONIC_MESH's airframe (XVMesh.airframe_panels): at opposite corners of the sampled box the
+    same trailing edges (on 16 panels around, the base's lower corner edge of the thinnest, widest
+    fuselage turned "spanwise" and shed a base wake: M/q at α = 8° jumped by 0.8 m³), the elevon
+    deflected on the same wing panels, and L/q, M/q at Mach 0.3, α = 8° smooth in c_w where the family's
+    mesh on a fixed station count wobbled (second differences 50 % and 54 % of the first over these
+    steps; here 3 % and 8 %)."""
+    from reentry.aero.wake import trailing_edges
+    from reentry.geometry.components import flip_slivers, symmetrized
+    from reentry.mdo.xv_aero import XV_SLIVER_AREA, XV_SUBSONIC_MESH, _xv_airframe, xv_aero_models
+
+    options = xv_aero_models()[2].potential
+
+    def airframe(row, elevon=0.0):
+        params = dict(zip(XV_INPUTS, row, strict=True)) | {"fuselage_length_m": 10.0, "elevon_deg": elevon}
+        mesh = flip_slivers(
+            _xv_airframe(params | XV_SUBSONIC_MESH.parameters(params), XV_SUBSONIC_MESH), 1e-3
+        )
+        return symmetrized(mesh) or mesh
+
+    thin_wide, thick_narrow = airframe([2.10, 0.26, 5.0, 3.2, 62.0]), airframe([1.35, 0.46, 2.5, 2.1, 45.0])
+    counts = [trailing_edges(m, options).count for m in (thin_wide, thick_narrow)]
+    assert counts[0] == counts[1], counts
+    deflected = airframe([2.10, 0.26, 5.0, 3.2, 62.0], -8.0)
+    assert (deflected.tags == "wing_right").sum() == (thin_wide.tags == "wing_right").sum()
+    assert XV_SLIVER_AREA == 1e-3
+    rows = [[1.725, 0.36, 3.75, c, 53.5] for c in (2.3933, 2.4667, 2.54)]
+    f = xv_forces(rows, [0.3], ((8.0, 0.0),))
+    for key in ("L/q", "M/q"):
+        y = f[key][:, 0, 0]
+        assert abs(y[2] - 2.0 * y[1] + y[0]) < 0.15 * abs(y[2] - y[0]), (key, y)
+
+
 def test_xv_forces_on_a_coarse_mesh_every_regime():
     """One vehicle at 001's subsonic (panel method), transonic (blend) and a supersonic Mach number."""
     row = [1.7, 0.36, 3.5, 2.6, 53.0]

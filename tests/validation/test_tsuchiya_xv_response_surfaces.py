@@ -96,8 +96,8 @@ def test_held_out_nmse_at_mach_4(model):
 @pytest.mark.slow
 @pytest.mark.xfail(
     strict=True,
-    reason="the subsonic panel solutions over the shape box: held-out NMSE 2.85e-2 on the example's 12 "
-    "vehicles with the jump cut on union meshes (0.16 before it; examples/trajopt/xv_response_surfaces.py)",
+    reason="the 30-sample fit (the analysis is smooth now): on these 6 vehicles NMSE 1.75e-2 (on the "
+    "example's 12 held-out 7.3e-3, 2.85e-2 on the family's mesh: examples/trajopt/xv_response_surfaces.py)",
 )
 def test_fig3_lift_at_mach_0_3_held_out_nmse(model):
     """001 Fig. 3's surface: L/q at Mach 0.3, (α, δ_e) = (0, 0), on random vehicles (the panel method).

@@ -1,12 +1,11 @@
 """The response surfaces of seed 001's hypersonic experimental vehicle (Tsuchiya, Takenaka & Taguchi,
 §II.C–D, Table 2), built on the Gaussian RBF surfaces of :mod:`reentry.mdo.surrogates`.
 
-For 001's hypersonic experimental vehicle: :func:`xv_forces` (the analysis at 001 Table 2's points, every
-regime, skin friction included, on a fuselage layout fixed for every sample, :class:`XVMesh`),
-:func:`xv_screen` (failed panel-method solutions out), :func:`fit_xv_model` (the 96 surfaces, with the
-engines' depth :func:`xv_engine_depth` as a sixth input) and :class:`XVAeroModel` (001's quadratic-in-α
-model of them, smooth in Mach, scaled in l_f, on numbers or CasADi symbols, saved as JSON;
-:data:`XV_MODEL_FILE` is the one examples/trajopt/xv_response_surfaces.py fitted).
+:func:`xv_forces` (the analysis at 001 Table 2's points, every regime, skin friction included, on panel
+layouts fixed for every sample, :class:`XVMesh`), :func:`xv_screen` (failed solutions out),
+:func:`fit_xv_model` (the 96 surfaces, the engines' depth :func:`xv_engine_depth` a sixth input) and
+:class:`XVAeroModel` (001's quadratic-in-α model of them, smooth in Mach, scaled in l_f, on numbers or
+CasADi symbols, as JSON; :data:`XV_MODEL_FILE`: the one examples/trajopt/xv_response_surfaces.py fitted).
 """
 
 from __future__ import annotations
@@ -26,10 +25,8 @@ XV_INPUTS = ("fuselage_width_m", "fuselage_height_m", "ramp_angle_deg", "wing_ro
 #: 001 Table 2: Mach numbers and (α, δ_e) [deg] of the response surfaces
 XV_MACH = (0.3, 0.7, 0.9, 1.1, 3.0, 4.0, 5.0, 6.0)
 XV_ALPHA_ELEVON_DEG = ((0.0, 0.0), (4.0, 0.0), (8.0, 0.0), (0.0, -8.0))
-#: the Mach numbers of the shipped model: 001 Table 2's and 1.5 and 2 (inclination methods), so that
-#: the cubic spline over Mach does not bridge 1.1–3 in one interval: through Table 2's eight alone it
-#: overshot there (Table 3 vehicle, α = 0: D/q 1.09 m² at Mach 1.5 against 0.91 at 1.1 and 0.35 at 3,
-#: L/q −0.52 m² at Mach 2 against +0.53 and +0.05)
+#: the Mach numbers of the shipped model: 001 Table 2's and 1.5 and 2, so that the spline over Mach does
+#: not bridge 1.1–3 (Table 2's alone overshot: Table 3 vehicle, α = 0, D/q 1.09 m² at Mach 1.5, 0.91 at 1.1)
 XV_MODEL_MACH = (0.3, 0.7, 0.9, 1.1, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0)
 #: 001 §II.D: the surfaces' fuselage length [m]; other lengths by geometric similarity
 XV_LENGTH_M = 10.0
@@ -46,19 +43,13 @@ def xv_reference_altitude(mach: ArrayLike, dynamic_pressure: float = XV_DYNAMIC_
 
     from reentry.atmosphere.us76 import US76_ATMOSPHERE
 
-    def q(h: float, m: float) -> float:
-        return 0.7 * float(US76_ATMOSPHERE(np.array([h])).pressure[0]) * m * m
+    def excess(h: float, m: float) -> float:  # q(h) − dynamic_pressure
+        return 0.7 * float(US76_ATMOSPHERE(np.array([h])).pressure[0]) * m * m - dynamic_pressure
 
-    out = []
-    for m in np.atleast_1d(np.asarray(mach, float)):
-        if not m > 0.0:
-            raise InputError("mach", f"Mach numbers must be positive, got {m}")
-        out.append(
-            0.0
-            if q(0.0, m) <= dynamic_pressure
-            else brentq(lambda h, m: q(h, m) - dynamic_pressure, 0.0, 80e3, args=(m,))
-        )
-    return np.array(out)
+    m = np.atleast_1d(np.asarray(mach, float))
+    if not np.all(m > 0.0):
+        raise InputError("mach", f"Mach numbers must be positive, got {m[~(m > 0.0)][0]}")
+    return np.array([0.0 if excess(0.0, k) <= 0.0 else brentq(excess, 0.0, 80e3, args=(k,)) for k in m])
 
 
 def xv_aero_models():
@@ -74,48 +65,42 @@ def xv_aero_models():
     8.0 at 1.2, 5.6 at 1.5 on one vehicle). Base pressure by 001 eq. (1) on the base and the engine exits;
     the intakes are flow-through faces (as examples/vehicles/hypersonic_xv.toml).
 
-    Skin friction (no friction model: the regimes' one switch, ``low_speed_friction``): the turbulent
-    flat-plate build-up of :mod:`reentry.aero.lowspeed` (Raymer eq. 12.27, with its compressibility
-    factor, on the wetted area, Re on the vehicle length) at every Mach number, the same on both sides of
-    the blend. Eckert's reference temperature (:mod:`reentry.aero.friction`, 001's local flat-plate
-    friction) was tried first and left: its running lengths start at the panel facing the flow most
-    directly, which hops between panels as the geometry changes, and its transition switches panels one
-    at a time, so D/q over a Λ sweep at Mach 5, α = 0 had steps of 1e-3 m² (2nd differences 5.8e-4,
-    1.0e-3 turbulent-only, against 4.8e-5 inviscid) in a spread of 6e-3 m² over the whole sweep."""
+    Skin friction (no friction model: the regimes' ``low_speed_friction``): the turbulent flat-plate
+    build-up of :mod:`reentry.aero.lowspeed` (Raymer eq. 12.27) at every Mach number. Eckert's reference
+    temperature (001's local friction) was left: its running lengths and transition hop between panels
+    as the geometry changes (D/q steps of 1e-3 m² in a Λ sweep at Mach 5, a spread of 6e-3 m²)."""
     from reentry.aero import PressureModel, SurfaceMethods
     from reentry.aero.options import PotentialOptions, RegimeOptions
 
-    pressure = PressureModel(
-        SurfaceMethods("tangent_cone", "prandtl_meyer"),
-        base_tags=("base", "engine_exit"),
-        flow_through_tags=("engine_inlet",),
-    )
-    options = RegimeOptions(
-        subsonic_mach_max=0.9,
-        supersonic_mach_min=1.2,
-        potential=PotentialOptions(compressibility="gothert", base_tags=("base",)),
-    )
-    return pressure, None, options
+    methods = SurfaceMethods("tangent_cone", "prandtl_meyer")
+    pressure = PressureModel(methods, base_tags=("base", "engine_exit"), flow_through_tags=("engine_inlet",))
+    potential = PotentialOptions(compressibility="gothert", base_tags=("base",))
+    return pressure, None, RegimeOptions(subsonic_mach_max=0.9, supersonic_mach_min=1.2, potential=potential)
 
 
 @dataclass(frozen=True)
 class XVMesh:
-    """Panel layout of the sampled vehicles. ``around_panels``: the fuselage's panels around a section,
-    the same for every vehicle (a multiple of 4, at least 16): the family's ``panel_size_m`` is chosen per
-    vehicle from its mean section perimeter so that its around-section count is this one (the family
-    rounds perimeter / panel size up to a multiple of 4, so a fixed panel size changes the count, and
-    with it D/q and M/q by a step, as w_f or h_f cross a rounding boundary: 1.2 % of D/q and a tenth of
-    a w_f step's change of M/q at 0.2 m panels); ``None``: ``panel_size_m`` as given. The along-body
-    count then follows the panel size (smooth in the inputs: no step seen in a w_f sweep).
-    ``wing_resolution``: panels along a wing chord (fixed counts already)."""
+    """Panel layout of the sampled vehicles. ``around_panels``: the fuselage's panels around a section
+    (a multiple of 4, at least 16), the same for every vehicle: the family's ``panel_size_m`` is chosen
+    per vehicle from its mean section perimeter to give it (a fixed size changed the count, and D/q by
+    1.2 %, as w_f crossed a rounding boundary); ``None``: ``panel_size_m`` as given; the along count
+    follows the panel size. ``wing_resolution``: panels along a wing chord. ``airframe_panels``: the
+    panel method on :func:`_xv_airframe`, the same panels for every vehicle (its hull's (around, along)
+    counts; the family's meshes then carry only the engines' increments). On the family's mesh, at Mach
+    0.3, α = 8°, M/q stepped by 0.32 m³ (a tenth of its range over w_f) where the along count changed in
+    a w_f sweep, and by 0.19 m³ (twice the neighbouring steps) in a Λ sweep at a fixed count."""
 
     around_panels: int | None = 28
     wing_resolution: int = 8
     panel_size_m: float = 0.2
+    airframe_panels: tuple[int, int] | None = None
 
     def __post_init__(self) -> None:
         if self.around_panels is not None and (self.around_panels < 16 or self.around_panels % 4):
             raise InputError("around_panels", f"need a multiple of 4, at least 16, got {self.around_panels}")
+        if self.airframe_panels is not None and not (self.airframe_panels[0] in (16, 20, 24, 28, 32, 36, 40)
+                                                     and self.airframe_panels[1] >= 24):  # fmt: skip
+            raise InputError("airframe_panels", f"need (16–40 by 4, >= 24), got {self.airframe_panels}")
 
     def parameters(self, params: dict) -> dict:
         """Family parameters of this layout for the vehicle ``params``."""
@@ -127,8 +112,7 @@ class XVMesh:
 
 def _section_perimeter(params: dict) -> float:
     """Mean perimeter [m] of the hypersonic_xv fuselage's sections, measured as the family's
-    :func:`blended_mesh` measures it to count the panels around (41 stations, 240 points each).
-    (Uses the family's private fuselage builder: the family has no around-count parameter.)"""
+    :func:`blended_mesh` measures it to count the panels around (41 stations, 240 points each)."""
     from reentry.geometry.families.blended import surface_points
     from reentry.geometry.families.hypersonic_xv import HypersonicXVParameters, _fuselage
 
@@ -138,8 +122,11 @@ def _section_perimeter(params: dict) -> float:
     return float(np.linalg.norm(np.diff(loop, axis=1), axis=2).sum(axis=1).mean())
 
 
-#: the panel-method mesh of the surfaces (the dense solve grows as the panel count cubed)
-XV_SUBSONIC_MESH = XVMesh(around_panels=16, wing_resolution=6)
+#: the panel-method mesh of the surfaces (the dense solve grows as the panel count cubed): one airframe grid
+#: for every vehicle (:class:`XVMesh`); 24 around, so that the base's lower corner edge (Δy/Δz 0.30–0.83
+#: over the box; 0.45–1.25 at 16) never turns "spanwise" and sheds a base wake (M/q at α = 8° jumped
+#: by 0.8 m³ at h_f 0.26 m with 16)
+XV_SUBSONIC_MESH = XVMesh(around_panels=16, wing_resolution=6, airframe_panels=(24, 40))
 
 
 def xv_forces(
@@ -156,13 +143,12 @@ def xv_forces(
     nose up positive) for each row of ``inputs`` (n, 5) in :data:`XV_INPUTS` order, l_f = 10 m, at every
     Mach × (α, δ_e): arrays (n, n_mach, n_points).
 
-    The analysis is :func:`xv_aero_models`' at any Mach number; skin friction at the altitude of
-    ``dynamic_pressure`` [Pa] for each Mach (:func:`xv_reference_altitude`), so D/q is the total drag;
-    ``None``: inviscid. Meshes: ``mesh`` for the inclination methods, ``subsonic_mesh`` (``None``: the
-    same) for the Mach numbers below the inclination range (panel method and transonic blend, whose
-    supersonic end is then on that mesh too). ``fixed``: other family parameters (they win over the
-    meshes')."""
+    The analysis is :func:`xv_aero_models`'; skin friction at the altitude of ``dynamic_pressure`` [Pa]
+    (:func:`xv_reference_altitude`), so D/q is the total drag; ``None``: inviscid. Meshes: ``mesh`` for
+    the inclination methods, ``subsonic_mesh`` (``None``: the same) below their range (panel method and
+    transonic blend, both ends). ``fixed``: other family parameters (they win over the meshes')."""
     from dataclasses import replace
+    from functools import partial
 
     from reentry.aero import FlightConditions
     from reentry.aero.coefficients import AeroCoefficients
@@ -203,7 +189,7 @@ def xv_forces(
                 ref = vehicle.reference
                 body = np.empty((cond.size, 6))
                 slow = cond.mach < options.supersonic_mach_min
-                for part, fn in ((slow, _xv_low_speed), (~slow, _xv_inclination)):
+                for part, fn in ((slow, partial(_xv_low_speed, layout=layout)), (~slow, _xv_inclination)):
                     if part.any():
                         sub = FlightConditions(cond.mach[part], cond.alpha[part], 0.0, cond.altitude[part])
                         body[part] = fn(vehicle, family, sub, pressure, friction, options)
@@ -232,20 +218,20 @@ def _xv_inclination(vehicle, family, conditions, pressure, friction, options) ->
 XV_SLIVER_AREA = 1e-3
 
 
-def _xv_low_speed(vehicle, family, conditions, pressure, friction, options) -> FloatArray:
+def _xv_low_speed(vehicle, family, conditions, pressure, friction, options, layout=None) -> FloatArray:
     """Body-axis coefficients (n, 6) below Mach 1.2: the panel method (and the transonic blend) on the
     airframe without its engine boxes, plus the engines' base drag and skin friction.
 
     Why without the boxes: the panel method cannot make the intakes flow-through (the inclination methods'
     treatment, as 001 §II.C's engine model swallows the captured stream tube); closed, a box's blunt intake
-    face and edges carry suction peaks (C_p of −80 to −150 at the box edges next to the fuselage's lower
-    corner) that added 0.7–1.0 m² to L/q at α = 0 and made 1 in 10 sampled vehicles' lift wrong by a
-    factor. Added back: 001 eq. (1) base pressure on the exit planes and the boxes' wetted area in the
-    friction build-up (:func:`reentry.aero.lowspeed.friction_increments` of the whole vehicle less that of
-    the airframe). In the transonic blend (0.9 < M < 1.2) these increments are interpolated linearly in
-    Mach between their subsonic value at 0.9 and the inclination methods' engine increment at 1.2 (the
-    vehicle with boxes less the airframe, flow-through intakes). Union slivers below
-    :data:`XV_SLIVER_AREA` of the mean panel area are removed first (they carried C_p of −1e7)."""
+    face and edges carry suction peaks (C_p of −80 to −150) that added 0.7–1.0 m² to L/q at α = 0 and
+    made 1 in 10 sampled vehicles' lift wrong by a factor. Added back: 001 eq. (1) base pressure on the
+    exit planes and the boxes' wetted area in the friction build-up (:func:`reentry.aero.lowspeed.
+    friction_increments` of the vehicle less that of the airframe), in the transonic blend interpolated
+    linearly in Mach to the inclination methods' engine increment at 1.2. Union slivers below
+    :data:`XV_SLIVER_AREA` of the mean panel area are removed first (they carried C_p of −1e7).
+    ``layout`` with ``airframe_panels``: the panel method on :func:`_xv_airframe` (the increments on the
+    family's meshes)."""
     from reentry.aero.coefficients import body_axes
     from reentry.aero.inclination import inclination_coefficients
     from reentry.aero.lowspeed import friction_increments
@@ -255,10 +241,10 @@ def _xv_low_speed(vehicle, family, conditions, pressure, friction, options) -> F
     from reentry.geometry.components import flip_slivers, symmetrized
 
     ref = vehicle.reference
-    bare = vehicle_mesh("hypersonic_xv", {**family, "engine_count": 0})
-    cleaned = flip_slivers(bare, XV_SLIVER_AREA)
-    bare = (symmetrized(cleaned) or cleaned).with_reference(ref)
-    out = _body(MultiRegimeModel(bare, pressure, friction, options).coefficients(conditions))
+    clean = lambda m: (symmetrized(c := flip_slivers(m, XV_SLIVER_AREA)) or c).with_reference(ref)  # noqa: E731
+    bare = clean(vehicle_mesh("hypersonic_xv", {**family, "engine_count": 0}))  # the engines' increments
+    airframe = clean(_xv_airframe(family, layout)) if layout and layout.airframe_panels else bare
+    out = _body(MultiRegimeModel(airframe, pressure, friction, options).coefficients(conditions))
     if not family.get("engine_count", 2):
         return out
     from reentry.aero import FlightConditions
@@ -291,19 +277,78 @@ def _xv_low_speed(vehicle, family, conditions, pressure, friction, options) -> F
     return out + inc
 
 
+def _xv_airframe(family: dict, layout: XVMesh):
+    """The hypersonic_xv airframe of ``family`` (no engine boxes; the family's shapes, tails, union) on
+    panels that are the same for every vehicle (``layout``: :class:`XVMesh` with ``airframe_panels``): hull
+    stations from the nose (clustered as the family's) to the wing root, midway between the root's
+    chordwise nodes along it (so the wing's cut keeps its pattern as c_w changes: on a fixed count of
+    the family's stations M/q at α = 8° wobbled by 0.05 m³ about a cubic in c_w, with their period), and
+    on to the base; each wing one loft of NACA sections with a node at the hinge, the elevon's points
+    rotated about the family's hinge line from 0.06 to 0.94 of the exposed semispan."""
+    from reentry.geometry.components import union
+    from reentry.geometry.families import hypersonic_xv as fam
+    from reentry.geometry.families.blended import surface_points, tagged
+    from reentry.geometry.mesh import Mesh, Reference, rotation_matrix
+    from reentry.geometry.primitives import grid_panels, loft, naca_symmetric_thickness
+
+    p = fam.HypersonicXVParameters(**family)
+    body = fam._fuselage(p)
+    lf, wf, cr = p.fuselage_length_m, p.fuselage_width_m, p.wing_root_chord_m
+    ct, b, y0, x0 = p.wing_taper * cr, p.wing_semispan_ratio * cr, wf / 2.0, p.wing_station * lf
+    ce, e0, e1, n = 0.25 * p.wing_taper * cr, 0.05, 0.95, p.wing_resolution
+    cosine = 0.5 * (1.0 - np.cos(np.linspace(0.0, np.pi, n + 1)))
+    fractions = lambda h: np.r_[h * cosine, np.linspace(h, 1.0, n // 2 + 2)[1:]]  # noqa: E731 (x/c, hinge h)
+    root = fractions(1.0 - ce / cr)
+    n_v, n_x = layout.airframe_panels
+    n_aft = max(2, round(n_x * (1.0 - p.wing_station) * 0.35))
+    n_nose = n_x - root.size - n_aft + 1
+    x = np.r_[x0 * np.linspace(0.0, 1.0, n_nose + 1)[:-1] ** 1.2, x0 + cr * 0.5 * (root[1:] + root[:-1]),
+              np.linspace(x0 + cr, lf, n_aft + 1)]  # fmt: skip
+    pts = surface_points(body, x, n_v)
+    centre = np.array([lf, 0.0, float(body.camber(np.array([lf]))[0])])
+    grid = np.concatenate([pts, *[(centre + r * (pts[-1] - centre))[None] for r in (2 / 3, 1 / 3, 0.0)]])
+    hull = Mesh.from_panels(grid.reshape(-1, 3), grid_panels(grid.shape[0], n_v, wrap_cols=True))
+    hull = hull.welded(1e-10) if hull.volume > 0.0 else hull.welded(1e-10).flipped()  # as blended_mesh
+    tags = np.where(hull.normals[:, 2] < -0.5, "fuselage_lower", "fuselage_upper").astype(object)
+    tags[(x.size - 1) * n_v :] = "base"
+    parts = [tagged(hull, tags, ("fuselage_lower", "fuselage_upper", "base"))]
+    x_mid = np.array([x0 + 0.5 * cr])
+    z_root = 0.5 * float(body.upper(x_mid)[0] - body.lower(x_mid)[0])
+    tan_s = np.tan(np.radians(p.wing_sweep_deg))
+    chord = lambda e: cr + (ct - cr) * max(e, 0.0)  # noqa: E731 (the family's)
+    le = lambda e: np.array([x0 + max(e, 0.0) * b * tan_s, y0 + e * b, z_root])  # noqa: E731
+    hinge = [le(e) + np.array([(chord(e) - ce), 0.0, 0.0]) for e in (e0, e1)]
+    rot = rotation_matrix(hinge[1] - hinge[0], np.radians(p.elevon_deg))
+    sections = []
+    for e in [-0.35 * y0 / b, 0.0, e0, *np.linspace(e0 + 0.01, e1 - 0.01, 6), e1, 1.0]:
+        xs = fractions(1.0 - ce / chord(e))
+        zt = naca_symmetric_thickness(xs, p.thickness_ratio) * chord(e)
+        zt[-1] = 0.0  # the closed trailing edge, one point (as the family's)
+        xe = le(e)[0] + xs * chord(e)
+        loop = np.stack([np.r_[xe[::-1], xe[1:-1]], np.full(2 * xs.size - 2, le(e)[1]),
+                         z_root + np.r_[zt[::-1], -zt[1:-1]]], axis=1)  # fmt: skip
+        if p.elevon_deg != 0.0 and e0 < e < e1:
+            aft = np.r_[xs[::-1], xs[1:-1]] > xs[n] + 1e-9  # aft of the hinge
+            loop[aft] = (loop[aft] - hinge[0]) @ rot.T + hinge[0]
+        sections.append(loop)
+    wing_area = 2.0 * b * 0.5 * (cr + ct)
+    right = [loft(sections, "wing_right"), fam._tail(p, wing_area, body)]
+    left = [m.mirrored(1).retagged({"wing_right": "wing_left", "tail_right": "tail_left"}) for m in right]
+    return union(
+        parts + right + left, Reference(wing_area, cr, (0.6 * lf, 0.0, 0.0), 2.0 * b), symmetric=True
+    )
+
+
 #: the derived sixth input of the surfaces: the engine boxes' depth below the nose line [m]
 XV_ENGINE_DEPTH = "engine_depth_m"
 
 
 def xv_engine_depth(height_m, ramp_angle_deg, xp: Any = np):
     """How far below the nose line the hypersonic_xv family hangs its engine boxes at l_f = 10 m [m]:
-    the ramp's depth at the boxes' front, min(x₀ tan θ_f, 0.5 h_f) with the family's defaults (x₀ =
-    engine_station l_f = 3 m, ramp depth 0.5 h_f). The boxes sit on the ramp where the ramp is longer than
-    x₀ and on the flat bottom where it is shorter, a kink in the geometry along 0.5 h_f / tan θ_f = 3 m,
-    which runs through 001's optimum (h_f 0.30 m at 10 m, θ_f 3°: 2.86 m): L/q and M/q at α = 0 change
-    slope there by a factor 3 (Mach 5). The surfaces take this depth as a sixth input, so that each is a
-    smooth function of six inputs evaluated on the five-dimensional set of the vehicles, and the kink is
-    carried by this function (casadi.fmin for symbols)."""
+    the ramp's depth at the boxes' front, min(x₀ tan θ_f, 0.5 h_f) (family defaults: x₀ = 3 m, ramp
+    depth 0.5 h_f), with a kink along 0.5 h_f / tan θ_f = 3 m, through 001's optimum (h_f 0.30 m, θ_f
+    3°), where L/q and M/q at α = 0 change slope by a factor 3 (Mach 5). A sixth input of the surfaces,
+    so that each is smooth in six inputs and the kink is this function's (casadi.fmin for symbols)."""
     x0 = 0.3 * XV_LENGTH_M
     if is_casadi(xp):
         return xp.fmin(x0 * xp.tan(ramp_angle_deg * (np.pi / 180.0)), 0.5 * height_m)
@@ -325,17 +370,13 @@ class XVAeroModel:
     At each Mach number M_k of :attr:`mach` the four (α, δ_e) points of 001 Table 2 — (0, 0), (4°, 0),
     (8°, 0), (0, −8°) — give (001 §II.D) lift and moment quadratic in α and linear in δ_e,
     f = f₀ + f_α α + f_αα α² + f_δ δ_e (the parabola through the three α points, the δ_e slope from
-    (0, −8°)), and drag quadratic in α and in δ_e, D = D₀ + D_α α + D_αα α² + D_δδ δ_e², even in δ_e
-    (a deflection either way adds drag; one deflected point fixes one coefficient, so the δ_e and α δ_e
-    terms of a full quadratic are not determined and are left out). Between the Mach numbers each
-    coefficient is the cubic spline through them (:func:`mach_basis`), held at the ends outside
-    0.3–6. The shipped model adds Mach 1.5 and 2 to 001's eight (:data:`XV_MODEL_MACH`).
+    (0, −8°)), and drag quadratic in α and even in δ_e, D = D₀ + D_α α + D_αα α² + D_δδ δ_e² (one
+    deflected point fixes one coefficient). Between the Mach numbers each coefficient is the cubic spline
+    through them (:func:`mach_basis`), held at the ends; the shipped model's are :data:`XV_MODEL_MACH`.
 
-    Other fuselage lengths by geometric similarity (001: "fixing the fuselage length l_f to be 10 m
-    because of their scaling relationship"): the surfaces take w_f, h_f, c_w scaled by 10 m / l_f (the
-    angles as they are) and the forces are multiplied by (l_f / 10 m)², the moment by (l_f / 10 m)³.
-    That scales the engine boxes too (intake area ∝ l_f²: 0.393 m² per engine at l_f = 10 m, the family
-    default, is 0.563 m² at 11.97 m) and ignores the Reynolds number's change of skin friction.
+    Other fuselage lengths by geometric similarity (001 fixes l_f at 10 m "because of their scaling
+    relationship"): w_f, h_f, c_w scaled by 10 m / l_f, forces by (l_f / 10 m)², the moment by its cube;
+    the engine boxes scale too (intake ∝ l_f²) and the Reynolds number's change of friction is ignored.
 
     The surfaces were fitted in a box of inputs (:meth:`bounds`); outside it they extrapolate (the
     Gaussians decay to their mean), so an optimizer should keep the scaled geometry inside. Surfaces
@@ -543,13 +584,10 @@ def xv_screen(
     """``forces`` (of :func:`xv_forces`) with the failed panel-method solutions set to NaN, and the
     number screened per (output, Mach, point), (3, K, 4).
 
-    A stopgap for the panel method's failures on this family's union meshes (C_p of −1e3 to −1e7 on
-    panels at the wing-root trailing edge against the fuselage side and on slivers of the wing/elevon
-    strips: L/q of 40,000 m² or −80 m² where 1–5 is right): a value further than ``threshold`` scaled
-    median absolute deviations (1.4826 MAD, the normal's σ) from the median of its (output, Mach, point)
-    column is dropped, with the vehicle's other outputs at that Mach and point. Only columns whose
-    spread is not dominated by the failures are screened sensibly, so this is a check on gross failures,
-    not a fix: the remaining samples still carry the method's 10 % scatter at α = 8° subsonic."""
+    A check on the panel method's gross failures on this family's union meshes (C_p of −1e3 to −1e7 at
+    the wing-root trailing edge against the fuselage side or on slivers: L/q of 40,000 m² where 1–5 is
+    right): a value further than ``threshold`` scaled median absolute deviations (1.4826 MAD) from the
+    median of its (output, Mach, point) column is dropped, with the vehicle's other outputs there."""
     out = {k: np.array(v, float) for k, v in forces.items()}
     bad = np.zeros_like(out[XV_OUTPUTS[0]], bool)
     for k in XV_OUTPUTS:
