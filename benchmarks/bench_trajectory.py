@@ -190,6 +190,11 @@ def row_entry(name: str, target_ms: float | None) -> None:
     t_kernel = _best(
         lambda: fly(y0, fi.stop.time_max, o.output_step, o.rtol, o.atol, d, (1.0, 1.0, 1.0), limits, tab), 10
     )
+    # the same flight with no outputs but its end: the share of the outputs every output_step
+    t_quiet = _best(
+        lambda: fly(y0, fi.stop.time_max, fi.stop.time_max, o.rtol, o.atol, d, (1.0, 1.0, 1.0), limits, tab),
+        10,
+    )
     plain = PlainFlight(d)
     t0 = time.perf_counter()
     base = solve_ivp(
@@ -208,6 +213,7 @@ def row_entry(name: str, target_ms: float | None) -> None:
     target = f"<= {target_ms:g} ms, " if target_ms else ""
     print(f"  target               {target}>= 20x the baseline")
     print(f"  compiled kernel      {t_kernel * 1e3:8.2f} ms  ({run[4]} RHS calls)")
+    print(f"  kernel, no outputs   {t_quiet * 1e3:8.2f} ms  (outputs every {o.output_step:g} s: the rest)")
     print(f"  simulate() compiled  {t_sim * 1e3:8.2f} ms  (with the Trajectory's derived quantities)")
     print(f"  baseline solve_ivp   {t_base * 1e3:8.2f} ms  ({base.nfev} RHS calls, math RHS)")
     print(f"  ratio baseline/kernel {t_base / t_kernel:7.1f}x, baseline/simulate() {t_base / t_sim:7.1f}x")

@@ -10,16 +10,20 @@ error estimate spans one is usually rejected (003 guided entry: 583 rejected ste
 them across a node of the 120-node drag reference); here a step's first trial ends at the next node
 when its crossing, extrapolated linearly from the step's start, falls inside it (:func:`.kernels.
 node_time`), so the kink lies on a step boundary (003: 622 accepted + 141 rejected, 10,772 RHS calls
-instead of 16,676). The steps then differ from the reference's where a node is crossed; both are
-solutions to the tolerance (003 to 1200 s, rtol 1e-9: final states 2.7e-7 apart, the reference 5.4e-7
-from a 1e-12 solution, this path 2.7e-7). The controls at every stage are the law's command with the
-law state frozen over the step (as the reference), the bank flown by its sine and cosine
-(:func:`.kernels.law_command_sc`: no arc cosine per stage); the law state advances once per accepted
-step, at its end. Of the 003 kernel's time (2.1 ms at rtol 1e-9, 10,685 RHS calls), the outputs every
-second take ~37 %: the three extra stages of the dense output per step and the law at each output
-(1.34 ms with no outputs). Stops are located on the 7th-order dense output by Brent's method to 4 ε,
-the accuracy of the reference's ``brentq``. The step loop runs on borrowed views of its arrays
-(:func:`.kernels.borrowed`).
+instead of 16,676); a tiny cut (the previous cut ended just short of its node) is followed by the rest of
+the step proposed before it (:data:`NODE_TINY_FRACTION`). Drag tracking's capture latch is located on
+the dense output (:func:`_fly_loop`) instead of being resolved by rejected steps. The steps then differ
+from the reference's where a node or the capture is crossed; both are solutions to the tolerance (003
+to 1200 s, rtol 1e-9: this path 6.4e-8 from a 1e-12 solution of its own, the reference 4.7e-7, the
+two 5.4e-7 apart: the reference closes the latch at the end of its first step past the crossing). The
+controls at every stage are the law's command with the law state frozen over the step (as the
+reference), the bank flown by its sine and cosine (:func:`.kernels.law_command_sc`: no arc cosine per
+stage); the law state advances once per accepted step, at its end (from the accepted trial's last
+stage, at the step's end). 003 kernel at rtol 1e-9: ~1.5 ms, 9,258 RHS calls (529 accepted + 120
+rejected steps), of which the outputs every second (the three extra stages of the dense output per
+step, the law at each output) take ~0.4 ms. Stops are located on the 7th-order dense output by Brent's
+method to 4 ε, the accuracy of the reference's ``brentq``. The step loop runs on borrowed views of its
+arrays (:func:`.kernels.borrowed`) and without the NRT (``_nrt=False``: no reference-count calls).
 """
 
 from __future__ import annotations
