@@ -87,7 +87,7 @@ class XVMesh:
     follows the panel size. ``wing_resolution``: panels along a wing chord. ``airframe_panels``: the
     panel method on :func:`_xv_airframe`, the same panels for every vehicle (its hull's (around, along)
     counts; the family's meshes then carry only the engines' increments). On the family's mesh, at Mach
-    0.3, α = 8°, M/q stepped by 0.32 m³ (a tenth of its range over w_f) where the along count changed in
+    0.3, α = 8°, M/q stepped by 0.32 m³ (a quarter of its range over w_f) where the along count changed in
     a w_f sweep, and by 0.19 m³ (twice the neighbouring steps) in a Λ sweep at a fixed count."""
 
     around_panels: int | None = 28
