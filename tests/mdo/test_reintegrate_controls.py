@@ -33,3 +33,22 @@ def test_hermite_simpson_controls_need_an_odd_count_of_points():
     t = np.array([0.0, 0.5, 1.0, 2.0])
     with pytest.raises(ValueError, match="2N \\+ 1"):
         InterpolatedControls(_phase(t, np.zeros(4)), method="hermite-simpson")
+
+
+@pytest.mark.parametrize("method", ["linear", "hermite-simpson"])
+def test_a_later_phases_controls_are_flown_from_its_start(method):
+    """The simulator flies every phase from t = 0; a phase whose collocation times start at 980 s (the
+    001 return after its acceleration) must be flown with its own controls from its start, not held at
+    its first value until 980 s (the bug that made the 001 return's re-integration miss by 67 %)."""
+    t = 980.0 + np.array([0.0, 5.0, 10.0, 15.0, 20.0])
+    alpha = np.array([0.0, 1.0, 2.0, 3.0, 4.0])
+    c = InterpolatedControls(_phase(t, alpha), method=method)
+
+    class State:
+        radius = np.zeros(1)
+
+        def __init__(self, time):
+            self.time = np.array([time])
+
+    np.testing.assert_allclose(c(State(10.0)).alpha, [2.0], atol=1e-12)
+    np.testing.assert_allclose(c(State(17.5)).alpha, [3.5], atol=1e-12)

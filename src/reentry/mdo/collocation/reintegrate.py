@@ -54,7 +54,8 @@ class InterpolatedControls:
     def __init__(
         self, phase: PhaseSolution, deflections: tuple[str, ...] = (), method: str = "linear"
     ) -> None:
-        self.time = np.asarray(phase.time, float)
+        # the simulator flies from t = 0: a later phase's collocation times are taken from its start
+        self.time = np.asarray(phase.time, float) - float(phase.time[0])
         self.quadratic = method == "hermite-simpson"
         if self.quadratic and (self.time.size < 3 or self.time.size % 2 == 0):
             raise ValueError(f"a Hermite–Simpson phase has 2N + 1 collocation points, not {self.time.size}")
