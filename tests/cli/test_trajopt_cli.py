@@ -162,7 +162,7 @@ def test_codesign_models_load_the_surfaces_file_and_need_no_entry_state(tmp_path
     data = json.loads((ROOT / "tests" / "mdo" / "data" / "xv_surface_samples.json").read_text())
     # the test data's vehicles have the family's engine station, 0.3 (the key names it, as the case does)
     data["key"] = {"samples": 10, "seed": 5, "engines": 2, "mesh": {}, "version": xv.SURFACES_VERSION,
-                   "engine_station": 0.3}  # fmt: skip
+                   "engine_station": 0.3, "depth_ratio": 1.0}  # fmt: skip
     (tmp_path / "s.json").write_text(json.dumps(data))
     text = XV.read_text()
     drop = ("surface_samples", "surfaces_file", "engine_station")
@@ -172,6 +172,7 @@ def test_codesign_models_load_the_surfaces_file_and_need_no_entry_state(tmp_path
     (tmp_path / "xv.toml").write_text("\n".join(keep).replace("[codesign]", extra) + "\n")
     case = load(tmp_path / "xv.toml")
     models = models_of(case, tmp_path, "xv.toml")
+    assert json.loads((tmp_path / "s.json").read_text()) == data  # loaded, not sampled anew
     assert float(models.atmosphere.density(0.0)) == pytest.approx(1.225, rel=1e-3)
     assert float(models.atmosphere.density(40e3)) == pytest.approx(3.996e-3, rel=2e-2)  # US76
     assert len(models.aero.mach) == len(xv.STUDY_MACH)

@@ -97,7 +97,8 @@ class GeometryModel:
 
 
 #: format of the surfaces file (aerodynamics and geometry), bumped when the sampled analysis changes
-SURFACES_VERSION = 5
+#: (6: the subsonic panel method on xv_aero's one airframe layout for every vehicle)
+SURFACES_VERSION = 6
 #: Mach numbers of the study's surfaces: 001 Table 2's eight and four more between 1.1 and 3. Through 001's
 #: eight alone the cubic spline over Mach overshoots in the 1.1-3 gap, after the transonic peak of the
 #: blend (L/q 7.4 m² at Mach 1.5 against 5.8 at 1.1 and 1.6 at 3 for Table 3's vehicle at α 4°; D/q 1.42
