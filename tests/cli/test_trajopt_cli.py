@@ -91,6 +91,16 @@ def test_trajopt_refuses_bad_nodes(tmp_path, capsys):
     assert "--nodes" in capsys.readouterr().err
 
 
+def test_resume_needs_an_output_folder_and_a_codesign_case(tmp_path, capsys):
+    """``--resume`` reads back the co-design's finished steps under ``-o DIR/steps``: without a folder,
+    or on a one-solve [trajopt] case, it is one line naming ``--resume``, exit 2."""
+    for args in (["trajopt", str(XV), "--resume"], ["trajopt", str(case_with(tmp_path, "intervals = 20\n")),
+                                                    "--resume", "-o", str(tmp_path / "o")]):  # fmt: skip
+        assert main(args) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "--resume" in err[0]
+
+
 @pytest.mark.slow
 def test_003_max_crossrange_example_converges_and_reintegrates():
     """The example as it is (150 intervals, continuation 1.3 / 1.1 / 1.0, the last solve's mesh

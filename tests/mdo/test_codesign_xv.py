@@ -303,3 +303,86 @@ def test_the_fuselage_depth_ratio_reaches_the_mass_model_and_the_sampled_hulls(m
     assert np.all((v29 / v1 > 2.5) & (v29 / v1 < 2.9))  # 2.62-2.68 measured: the ramp and nose take a share
     with pytest.raises(ValueError, match="fuselage_depth_ratio"):
         CodesignSpec(fuselage_depth_ratio=0.5)
+
+
+class _Solver:
+    """Stands in for IPOPT in the tests of :func:`xv_solve.solve_xv`'s record (the steps' NLPs take
+    minutes): each call returns a converged result whose gross mass numbers the call, or fails / is
+    killed at the call named."""
+
+    def __init__(self, fail_at=None, kill_at=None):
+        self.calls, self.fail_at, self.kill_at = [], fail_at, kill_at
+
+    def __call__(self, problem, options):
+        from reentry.mdo.collocation.result import CollocationResult, NLPSize, PhaseSolution
+
+        self.calls.append(problem)
+        n = len(self.calls)
+        if n == self.kill_at:
+            raise KeyboardInterrupt
+        t = np.linspace(0.0, 100.0, 3)
+        states = {k: np.full(3, float(n)) for k in ("radius", "speed", "mass")}
+        phase = PhaseSolution("acceleration", t, states, {"alpha": np.zeros(3)}, {})
+        ok = n != self.fail_at
+        return CollocationResult(ok, "s", "m", 10 * n, float(n), (phase, phase), {"gross_mass": float(n)},
+                                 (), NLPSize(1, 1, 1, 1), 0.0, options.method)  # fmt: skip
+
+
+def _record_run(monkeypatch, tmp_path, solver, study, options=None, key="k", guess=None):
+    monkeypatch.setattr(xv_solve, "solve", solver)
+    monkeypatch.setattr(xv_solve, "xv_problem", lambda st, *a, **k: st)  # the NLP: its step's study
+    record = xv_solve.StepRecord(tmp_path / "steps", key)
+    opts = options or xv_solve.SolverOptions()
+    return xv_solve.solve_xv(study, None, None, opts, guess=guess, record=record)
+
+
+def test_a_killed_codesign_resumes_after_its_last_finished_step(monkeypatch, tmp_path):
+    """Each converged step is kept as it finishes; a run killed in its second step solves only the
+    steps after the first when run again, from the first's recorded optimum; a step that failed is not
+    kept."""
+    study = xv.XVStudy(intervals=(80, 80), trim=False, stability=False)  # design, tank, full mesh
+    killed = _Solver(kill_at=2)
+    with pytest.raises(KeyboardInterrupt):
+        _record_run(monkeypatch, tmp_path, killed, study)
+    assert sorted(p.name for p in (tmp_path / "steps").iterdir()) == ["step_0.pkl"]
+    again = _Solver(fail_at=1)
+    result, log, converged = _record_run(monkeypatch, tmp_path, again, study)
+    assert [st.tank for st in again.calls] == [True]  # the design step was read back, not solved
+    assert log == [("design", True, 10), ("design, tank", False, 10)]
+    assert converged.parameters == {"gross_mass": 1.0} and not result.success
+    third = _Solver()
+    result, log, _ = _record_run(monkeypatch, tmp_path, third, study)
+    assert [st.intervals for st in third.calls] == [(40, 40), (80, 80)]  # the failed step is solved again
+    assert [ok for _, ok, _ in log] == [True, True, True] and result.parameters == {"gross_mass": 2.0}
+    fourth = _Solver()
+    _record_run(monkeypatch, tmp_path, fourth, study)
+    assert fourth.calls == []
+
+
+@pytest.mark.parametrize(
+    "change",
+    ["options", "key", "start", "first step's study", "corrupt file"],
+)
+def test_a_recorded_step_is_solved_again_when_what_it_came_from_changed(monkeypatch, tmp_path, change):
+    """A step is read back only if it, everything before it, the solver options, the record's key (the
+    surfaces' samples) and the start are those of the run; a change to the first step's study solves the
+    later steps again too (their start changed); a file that cannot be read is solved again."""
+    study = xv.XVStudy(intervals=(80, 80), trim=False, stability=False)
+    _record_run(monkeypatch, tmp_path, _Solver(), study)
+    kw = {}
+    if change == "options":
+        kw["options"] = xv_solve.SolverOptions(tolerance=1e-6)
+    elif change == "key":
+        kw["key"] = "other samples"
+    elif change == "start":
+        kw["guess"] = {**xv.TABLE3_TWO_ENGINE, "gross_mass": 4000.0}
+    elif change == "first step's study":
+        study = replace(study, coarse_duration_max=1100.0)
+    else:
+        (tmp_path / "steps" / "step_0.pkl").write_bytes(b"not a pickle")
+    again = _Solver()
+    _record_run(monkeypatch, tmp_path, again, study, **kw)
+    assert len(again.calls) == (1 if change == "corrupt file" else 3)
+    unchanged = _Solver()
+    _record_run(monkeypatch, tmp_path, unchanged, study, **kw)
+    assert unchanged.calls == []

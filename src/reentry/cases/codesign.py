@@ -18,7 +18,7 @@ from reentry.config import CaseFile, CaseFileError
 from reentry.mdo.collocation import CollocationResult, SolverOptions, xv
 from reentry.mdo.collocation.models import SmoothAtmosphere
 from reentry.mdo.collocation.reintegrate import Reintegration, reintegrate
-from reentry.mdo.collocation.xv_solve import solve_xv
+from reentry.mdo.collocation.xv_solve import StepRecord, solve_xv
 from reentry.trajectory.dynamics import SphericalRotating
 
 
@@ -107,9 +107,7 @@ def models_of(case: CaseFile, base_dir: str | Path, source: str, progress=None) 
 
     spec = case.codesign
     path = Path(base_dir) / spec.surfaces_file
-    key = {"samples": spec.surface_samples, "seed": spec.surface_seed, "engines": spec.engine_count,
-           "mesh": SURFACE_MESH, "version": xv.SURFACES_VERSION,
-           "engine_station": spec.engine_station, "depth_ratio": spec.fuselage_depth_ratio}  # fmt: skip
+    key = _surfaces_key(spec)
     samples = xv.load_samples(path, key)
     if samples is None:
         samples = xv.sample_surfaces(_surface_inputs(spec), spec.engine_count, _fixed(spec), progress)
@@ -117,6 +115,14 @@ def models_of(case: CaseFile, base_dir: str | Path, source: str, progress=None) 
     aero, geometry = xv.fit_surfaces(samples)
     atmosphere = SmoothAtmosphere.of(_atmosphere(case, base_dir, source), (-2000.0, FLIGHT_CEILING))
     return xv.XVModels(aero, geometry, SmoothPropulsion.of(precooled_turbojet()), atmosphere)
+
+
+def _surfaces_key(spec) -> dict:
+    """What the sampled vehicles of the response surfaces depend on (a surfaces file of another key is
+    sampled anew)."""
+    return {"samples": spec.surface_samples, "seed": spec.surface_seed, "engines": spec.engine_count,
+            "mesh": SURFACE_MESH, "version": xv.SURFACES_VERSION,
+            "engine_station": spec.engine_station, "depth_ratio": spec.fuselage_depth_ratio}  # fmt: skip
 
 
 def mesh_masses(study: xv.XVStudy, parameters: dict) -> dict:
@@ -184,11 +190,15 @@ def run_codesign(
     transcription: str | None = None,
     print_level: int = 0,
     progress=None,
+    record_dir: str | Path | None = None,
+    resume: bool = False,
 ) -> CodesignRun:
     """Solve the case's ``[codesign]`` problem in :func:`reentry.mdo.collocation.xv_solve.solve_xv`'s steps
     (design, tank, trim and stability on a coarse mesh, then the case's mesh); the vehicle's mass rows by
     the NLP and by the numeric model on its mesh; both phases re-integrated when it converges, else the
-    last converged step's (kept beside the failed step's violations)."""
+    last converged step's (kept beside the failed step's violations). ``record_dir``: each converged step
+    is written there as it finishes; with ``resume`` the steps found there (of the same case, surfaces
+    and options) are read back instead of solved again, otherwise they are solved anew."""
     if case.codesign is None:
         raise CaseFileError(source, "codesign", "needs a [codesign] table")
     study = study_of(case)
@@ -202,7 +212,13 @@ def run_codesign(
     opts = SolverOptions(
         method, max_iterations=case.codesign.max_iterations, print_level=print_level, ipopt=acceptable
     )
-    result, steps, converged = solve_xv(study, models, planet, opts)
+    record = None
+    if record_dir is not None:
+        key = repr((_surfaces_key(case.codesign), case.planet, case.atmosphere))
+        record = StepRecord(Path(record_dir), key)
+        if not resume:
+            record.clear()
+    result, steps, converged = solve_xv(study, models, planet, opts, record=record)
     p = dict(result.parameters)
     numeric = {k: float(v) for k, v in xv.masses(study, models, p, np)[0].items()}
     rei = _reintegrate(result, study, models, planet, atmosphere, method) if result.success else ()

@@ -102,6 +102,7 @@ def codesign(case, args: argparse.Namespace) -> int:
         run = run_codesign(
             case, args.problem.parent, str(args.problem), args.nodes, args.transcription,
             5 if args.verbose else 0, progress,
+            None if args.output is None else args.output / "steps", args.resume,
         )  # fmt: skip
     s = summary(run)
     if args.output is not None:

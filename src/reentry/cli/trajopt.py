@@ -28,6 +28,11 @@ def register(sub) -> None:
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--verbose", action="store_true", help="stream IPOPT's iterations")
     p.add_argument("-o", "--output", type=Path, metavar="DIR", help="folder for trajectory CSVs and summary")
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="[codesign]: read back the steps already solved under DIR/steps instead of solving them again",
+    )
     p.set_defaults(func=_cmd_trajopt)
 
 
@@ -60,7 +65,11 @@ def _cmd_trajopt(args: argparse.Namespace) -> int:
 
     if args.nodes is not None and args.nodes < 2:
         raise UserError("--nodes must be at least 2")
+    if args.resume and args.output is None:
+        raise UserError("--resume needs -o DIR (the folder whose finished steps are read back)")
     case = load(args.problem)
+    if args.resume and case.codesign is None:
+        raise UserError("--resume: only a [codesign] case is solved in steps that can be resumed")
     if case.codesign is not None:
         from reentry.cli.codesign import codesign
 
