@@ -20,8 +20,14 @@ KEYS = (
 )
 
 
+# the vehicle at 0.3 m panels (2,200 panels, against 9,380 at its default 0.12 m): these tests check the
+# command (outputs, options, errors, limits), none a field's resolution; the per-panel march, the VTU and
+# the two field figures cost in proportion to the panels, the peak stagnation values move by < 0.1 %
+COARSE = "[vehicle.parameters]\npanel_size_m = 0.3\n\n[vehicle.aero]"
+
+
 def _short_case(tmp_path, extra=""):
-    text = CASE.read_text().replace("mach_min = 2.0", "mach_min = 15.0")
+    text = CASE.read_text().replace("mach_min = 2.0", "mach_min = 15.0").replace("[vehicle.aero]", COARSE)
     text = text.replace("[thermal]\n", "[thermal]\ntime_step_s = 5.0\n" + extra)
     p = tmp_path / "case.toml"
     p.write_text(text)
@@ -177,7 +183,7 @@ def test_heating_announces_defaults_and_prints_violated_limits(tmp_path, capsys)
     """A case without [thermal] is heated with the default stack, said on stderr; every limit has an ok
     flag, and one exceeded is printed as VIOLATED (the short 003 entry warms the structure above a
     301 K limit)."""
-    text = CASE.read_text().replace("mach_min = 2.0", "mach_min = 15.0")
+    text = CASE.read_text().replace("mach_min = 2.0", "mach_min = 15.0").replace("[vehicle.aero]", COARSE)
     bare = tmp_path / "bare.toml"
     bare.write_text(text[: text.index("[thermal]")])
     assert main(["heating", str(bare), "--json"]) == 0
