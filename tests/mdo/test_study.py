@@ -143,10 +143,12 @@ def test_kill_and_resume_gives_the_uninterrupted_front(tmp_path, capsys):
     again = json.loads(out)
     assert again["computed"] == ref["evaluations"] - done  # nothing recorded is evaluated twice
     assert again["evaluations"] == ref["evaluations"] and again["front"] == ref["front"]
-    # a resumed run of another study is refused, not mixed with stale records
-    other = _run(["--resume", "--seed", "99", "--no-report"], folder)
-    _, err = other.communicate(timeout=120)
-    assert other.returncode == 2 and "records another run" in err and len(err.strip().splitlines()) == 1
+    # a resumed run of another study is refused, not mixed with stale records (in-process: the refusal
+    # needs no kill, and a process costs ~2.5 CPU-s of imports before it is refused)
+    other = ["optimize", str(PROBE), "-o", str(folder), "--quiet", "--json", "--resume", "--seed", "99"]
+    assert main([*other, "--no-report"]) == 2
+    err = capsys.readouterr().err
+    assert "records another run" in err and len(err.strip().splitlines()) == 1
 
 
 def test_existing_run_is_not_overwritten_without_resume(tmp_path):
