@@ -132,13 +132,14 @@ def test_flight_jobs_report_progress_to_the_end():
 
 def test_profile_reports_progress_and_records_provenance(tmp_path, capsys, monkeypatch):
     """``reentry profile``: progress in steps to the end; summary.json records version, case hash and
-    command (the CSVs stay plain, with units in their column names)."""
+    command (the CSVs stay plain, with units in their column names). One run: the progress is what the
+    command hands its bar (``run_profile``'s own callback, as the library call gets it)."""
+    import contextlib
     import hashlib
 
     from reentry import __version__
     from reentry.aero import options, potential
-    from reentry.cases.profile import run_profile
-    from reentry.config import load_case
+    from reentry.cli import geometry
 
     monkeypatch.setattr(options, "MAX_DENSE_PANELS", 10)  # inclination Mach numbers only: fast
     monkeypatch.setattr(potential, "MAX_DENSE_PANELS", 10)
@@ -150,12 +151,17 @@ def test_profile_reports_progress_and_records_provenance(tmp_path, capsys, monke
     case.write_text(text.replace("[vehicle.aero]", coarse))
     assert case.read_text() != text
     r = _Reports()
-    run_profile(load_case(case), tmp_path, tmp_path / "lib", progress=r)
-    r.check()
+
+    @contextlib.contextmanager
+    def recording(show, description):
+        yield r
+
+    monkeypatch.setattr(geometry, "working", recording)
     argv = ["profile", str(case), "--out", str(tmp_path / "cli")]
     monkeypatch.setattr(sys, "argv", ["reentry", *argv])  # the command as typed
     assert main(argv) == 0
     capsys.readouterr()
+    r.check()
     summary = json.loads((tmp_path / "cli" / "summary.json").read_text())
     prov = summary["provenance"]
     assert prov["reentry_version"] == __version__ and prov["case_file"] == str(case)
