@@ -63,6 +63,8 @@ kept as strict expected failures rather than asserted at a wider tolerance.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 import pytest
 
@@ -76,9 +78,15 @@ ALPHA = np.radians(np.arange(0.0, 181.0, 1.0))
 REAR = np.arange(-60.0, 0.1, 2.0)  # fins-up rear settings searched for Fig. 8 / §6.1 trims [deg]
 
 
+@lru_cache(maxsize=8)
+def _mesh(front: float, rear: float):
+    """The vehicle with its fins at ``front``, ``rear`` [deg], built once for the rows that share it (Fig. 6
+    at three Mach numbers, Fig. 7's front −90 / rear 0 at three CoM or α rows, the sweeps' end points)."""
+    return build_family("starship", {"front_fin_deg": front, "rear_fin_deg": rear}).with_reference(REF)
+
+
 def _cm(front: float, rear: float, mach: float, alpha: np.ndarray, x_cg: float) -> np.ndarray:
-    mesh = build_family("starship", {"front_fin_deg": front, "rear_fin_deg": rear}).with_reference(REF)
-    c = inclination_coefficients(mesh, FlightConditions.grid(mach, alpha), MODEL)
+    c = inclination_coefficients(_mesh(front, rear), FlightConditions.grid(mach, alpha), MODEL)
     return np.ravel(cm_about(c.Cm, c.CN, c.CA, 25.0, x_cg, 9.0))
 
 
@@ -133,8 +141,9 @@ def test_fig7_stable_trim(front, rear, x_cg, paper):
 
 def _com_trimming(front: float, rear: float, alpha_deg: float, mach: float = 15.0) -> float:
     """The CoM x [m] at which α is an equilibrium: C_m,CoM = 0 (002 eq. 13)."""
-    mesh = build_family("starship", {"front_fin_deg": front, "rear_fin_deg": rear}).with_reference(REF)
-    c = inclination_coefficients(mesh, FlightConditions.grid(mach, np.radians([alpha_deg])), MODEL)
+    c = inclination_coefficients(
+        _mesh(front, rear), FlightConditions.grid(mach, np.radians([alpha_deg])), MODEL
+    )
     return 25.0 - 9.0 * float(np.ravel(c.Cm)[0]) / float(np.ravel(c.CN)[0])
 
 
