@@ -27,7 +27,10 @@ COARSE = {
     "hypersonic_xv": {"panel_size_m": 0.5, "wing_resolution": 6},
     "starship": {"n_theta": 24, "fin_resolution": 4},
     "space_rescue": {"panel_size_m": 0.4, "fin_resolution": 4},
-    "launcher": {"n_theta": 32, "fin_resolution": 6},
+    # 16 around (the family's least) rather than 32: the symmetry is the mesh's whatever the count, the
+    # thin fins' near-singular panels that amplify a broken mirror keep their 6 per chord (worst residue
+    # 1e-4 of the 1e-10 C_A bound either way; 1.5 against 2.6 CPU-s a roll angle)
+    "launcher": {"n_theta": 16, "fin_resolution": 6},
 }
 Z_SYMMETRIC = {
     ("launcher", 0.0),
