@@ -306,31 +306,40 @@ def test_the_fuselage_depth_ratio_reaches_the_mass_model_and_the_sampled_hulls(m
 
 
 class _Solver:
-    """Stands in for IPOPT in the tests of :func:`xv_solve.solve_xv`'s record (the steps' NLPs take
-    minutes): each call returns a converged result whose gross mass numbers the call, or fails / is
-    killed at the call named."""
+    """Stands in for IPOPT in the tests of :func:`xv_solve.solve_xv`'s steps (their NLPs take minutes):
+    each call returns a converged result whose gross mass numbers the call and whose propellant fills
+    ``fill`` of the fuselage, or fails / is killed at the call named. ``calls``: the studies solved,
+    ``starts``: the gross mass each started from."""
 
-    def __init__(self, fail_at=None, kill_at=None):
-        self.calls, self.fail_at, self.kill_at = [], fail_at, kill_at
+    def __init__(self, fail_at=None, kill_at=None, fill=0.5):
+        self.calls, self.starts, self.fail_at, self.kill_at, self.fill = [], [], fail_at, kill_at, fill
 
     def __call__(self, problem, options):
+        from reentry.mass.hypersonic import LH2_DENSITY
         from reentry.mdo.collocation.result import CollocationResult, NLPSize, PhaseSolution
 
-        self.calls.append(problem)
+        study, start = problem
+        self.calls.append(study)
+        self.starts.append(start.get("gross_mass"))
         n = len(self.calls)
         if n == self.kill_at:
             raise KeyboardInterrupt
         t = np.linspace(0.0, 100.0, 3)
         states = {k: np.full(3, float(n)) for k in ("radius", "speed", "mass")}
         phase = PhaseSolution("acceleration", t, states, {"alpha": np.zeros(3)}, {})
+        p = {
+            "gross_mass": float(n),
+            "propellant_mass": 2.0 * self.fill * LH2_DENSITY,
+            "geo_fuselage_volume": 2.0,
+        }
         ok = n != self.fail_at
-        return CollocationResult(ok, "s", "m", 10 * n, float(n), (phase, phase), {"gross_mass": float(n)},
-                                 (), NLPSize(1, 1, 1, 1), 0.0, options.method)  # fmt: skip
+        return CollocationResult(ok, "s", "m", 10 * n, float(n), (phase, phase), p, (), NLPSize(1, 1, 1, 1),
+                                 0.0, options.method)  # fmt: skip
 
 
 def _record_run(monkeypatch, tmp_path, solver, study, options=None, key="k", guess=None):
     monkeypatch.setattr(xv_solve, "solve", solver)
-    monkeypatch.setattr(xv_solve, "xv_problem", lambda st, *a, **k: st)  # the NLP: its step's study
+    monkeypatch.setattr(xv_solve, "xv_problem", lambda st, models, planet, start, *a, **k: (st, start))
     record = xv_solve.StepRecord(tmp_path / "steps", key)
     opts = options or xv_solve.SolverOptions()
     return xv_solve.solve_xv(study, None, None, opts, guess=guess, record=record)
@@ -349,11 +358,11 @@ def test_a_killed_codesign_resumes_after_its_last_finished_step(monkeypatch, tmp
     result, log, converged = _record_run(monkeypatch, tmp_path, again, study)
     assert [st.tank for st in again.calls] == [True]  # the design step was read back, not solved
     assert log == [("design", True, 10), ("design, tank", False, 10)]
-    assert converged.parameters == {"gross_mass": 1.0} and not result.success
+    assert converged.parameters["gross_mass"] == 1.0 and not result.success
     third = _Solver()
     result, log, _ = _record_run(monkeypatch, tmp_path, third, study)
     assert [st.intervals for st in third.calls] == [(40, 40), (80, 80)]  # the failed step is solved again
-    assert [ok for _, ok, _ in log] == [True, True, True] and result.parameters == {"gross_mass": 2.0}
+    assert [ok for _, ok, _ in log] == [True, True, True] and result.parameters["gross_mass"] == 2.0
     fourth = _Solver()
     _record_run(monkeypatch, tmp_path, fourth, study)
     assert fourth.calls == []
@@ -386,3 +395,25 @@ def test_a_recorded_step_is_solved_again_when_what_it_came_from_changed(monkeypa
     unchanged = _Solver()
     _record_run(monkeypatch, tmp_path, unchanged, study, **kw)
     assert unchanged.calls == []
+
+
+def test_the_tank_step_is_reached_by_continuation_on_the_share(monkeypatch, tmp_path):
+    """A design whose propellant fills 3.0 of its fuselage (001's flat hull, measured) reaches the 50 %
+    tank by shares at most 1.6 apart, each step from the last one's optimum; one within 1.6 of the
+    target goes straight to it."""
+    from reentry.mass.hypersonic import LH2_DENSITY
+
+    assert xv_solve.tank_shares(0.8, 0.5) == []
+    assert xv_solve.tank_shares(0.81, 0.5) == [pytest.approx(0.5 * 1.62**0.5)]
+    filled = {"propellant_mass": 6.0 * LH2_DENSITY, "geo_fuselage_volume": 2.0}
+    assert xv_solve.filled_share(None, filled) == pytest.approx(3.0)
+    study = xv.XVStudy(intervals=(80, 80), trim=False, stability=False)
+    solver = _Solver(fill=3.0)
+    _, log, _ = _record_run(monkeypatch, tmp_path, solver, study)
+    shares = [st.tank_share for st in solver.calls if st.tank]
+    assert shares[-2:] == [0.5, 0.5] and len(shares) == 5  # 3 → 0.5 in four ratios of 1.57, then the mesh
+    full = np.array([3.0, *shares[:4]])
+    ratios = full[:-1] / full[1:]
+    assert np.all(ratios <= 1.6) and ratios == pytest.approx(np.full(4, 6.0**0.25))
+    assert [n for n, _, _ in log][1:4] == [f"design, tank share {v:.3g}" for v in shares[:3]]
+    assert solver.starts[1:] == [1.0, 2.0, 3.0, 4.0, 5.0]  # each from the step before

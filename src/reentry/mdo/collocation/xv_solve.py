@@ -5,16 +5,20 @@ optimum, from a free design on a coarse mesh to the whole problem on the study's
 from __future__ import annotations
 
 import hashlib
+import math
 import pickle
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+import numpy as np
+
 from reentry.files import atomic_path
+from reentry.mass.hypersonic import LH2_DENSITY
 from reentry.mdo.collocation.models import guess_from_solution
 from reentry.mdo.collocation.problem import SolverOptions
 from reentry.mdo.collocation.solve import solve
-from reentry.mdo.collocation.xv import XVModels, XVStudy, parameters, xv_problem
+from reentry.mdo.collocation.xv import XVModels, XVStudy, geometry_values, parameters, xv_problem
 from reentry.mdo.collocation.xv_guess import START
 from reentry.planet import Planet
 
@@ -42,7 +46,8 @@ def solve_xv(
        acceleration no longer than ``coarse_duration_max``;
     3. with the tank constraint, if the study asks for it (from a design that minimum mass made small,
        the hull grows to hold the propellant: started with the tank, IPOPT shrank the vehicle into a
-       local infeasibility);
+       local infeasibility), reached by a continuation on the tank share when the design's propellant
+       fills more than 1.6 times the study's share (:func:`tank_shares`);
     4. with trim and stability as the study asks;
     5. the whole problem on the study's mesh (the acceleration's duration free again).
 
@@ -59,8 +64,9 @@ def solve_xv(
     that fails ends the sequence with its result (``success`` False, its worst violations)."""
     opts = options or SolverOptions()
     params, phases, log, result = dict(START if guess is None else guess), None, [], None
-    converged, key = None, repr(sorted(params.items()))
-    for index, (name, st, held) in enumerate(solve_steps(study, coarse, hold_first)):
+    converged, key, index, reached = None, repr(sorted(params.items())), -1, [params]
+    for name, st, held in _continued(solve_steps(study, coarse, hold_first), models, reached):
+        index += 1
         step_opts = replace(opts, expand=opts.expand and expanded(st))
         key = _step_key(key, st, held, step_opts)
         result = record.load(index, key) if record is not None else None
@@ -75,7 +81,7 @@ def solve_xv(
         if not result.success:
             break
         converged = result
-        params = dict(result.parameters)
+        params = reached[0] = dict(result.parameters)
         phases = tuple(guess_from_solution(ph) for ph in result.phases)
     return result, log, converged
 
@@ -117,6 +123,38 @@ class StepRecord:
 
     def _full(self, key: str) -> str:
         return hashlib.sha256(f"{self.key}|{key}".encode()).hexdigest()
+
+
+def _continued(steps, models: XVModels, reached: list):
+    """The steps, with the tank step preceded by a continuation on the tank share when the design before
+    it is far from holding its propellant: shares in geometric steps (:func:`tank_shares`) from the share
+    its propellant fills now (``reached[0]``: the parameters of the last step solved) down to the
+    study's. Decided when the tank step comes, from the design step's optimum. (On 001's study, flat
+    hull: the design optimum's LH2 fills 3.0 of its fuselage; started at the study's 0.5 the tank step
+    stopped at the 1,000-iteration cap, worst violation 0.41 at return.defect[179].)"""
+    for name, st, held in steps:
+        if st.tank and name == "design, tank":
+            for share in tank_shares(filled_share(models, reached[0]), st.tank_share):
+                yield f"design, tank share {share:.3g}", replace(st, tank_share=share), held
+        yield name, st, held
+
+
+def filled_share(models: XVModels, p: Mapping) -> float:
+    """The share of the fuselage volume that the propellant of the parameters ``p`` fills."""
+    volume = p.get("geo_fuselage_volume")  # an optimum's auxiliary parameter, else from the surfaces
+    if volume is None:
+        volume = geometry_values(models, p, np)["fuselage_volume"]
+    return float(p["propellant_mass"] / LH2_DENSITY / volume)
+
+
+def tank_shares(filled: float, target: float, ratio: float = 1.6) -> list[float]:
+    """The tank shares solved before the ``target`` one, from a design whose propellant fills the share
+    ``filled`` of its fuselage: none if ``filled`` is within ``ratio`` of the target, else a geometric
+    sequence from ``filled`` down, each at most ``ratio`` above the next (the target excluded)."""
+    if not filled > ratio * target:
+        return []
+    n = math.ceil(math.log(filled / target) / math.log(ratio))
+    return [target * (filled / target) ** (k / n) for k in range(n - 1, 0, -1)]
 
 
 def _step_key(before: str, study: XVStudy, held: bool, options: SolverOptions) -> str:
