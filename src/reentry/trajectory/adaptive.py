@@ -5,23 +5,29 @@ It takes the Butcher tableau, error weights and dense-output coefficients of ``s
 and follows the same step-size control as SciPy's driver (initial step of Hairer's algorithm, error
 norm ‖err5‖²/√(‖err5‖² + 0.01 ‖err3‖²), safety 0.9, factors within [0.2, 10], exponent −1/8), with one
 difference: the piecewise-linear tables the right-hand side reads (the law's schedule, the drag
-reference on speed, the aerodynamic tables on Mach and α) have kinks at their nodes, and a step whose
-error estimate spans one is usually rejected (003 guided entry: 583 rejected steps of 1239, 430 of
-them across a node of the 120-node drag reference); here a step's first trial ends at the next node
-when its crossing, extrapolated linearly from the step's start, falls inside it (:func:`.kernels.
-node_time`), so the kink lies on a step boundary (003: 622 accepted + 141 rejected, 10,772 RHS calls
-instead of 16,676); a tiny cut (the previous cut ended just short of its node) is followed by the rest of
-the step proposed before it (:data:`NODE_TINY_FRACTION`). Drag tracking's capture latch is located on
-the dense output (:func:`_fly_loop`) instead of being resolved by rejected steps. The steps then differ
-from the reference's where a node or the capture is crossed; both are solutions to the tolerance (003
-to 1200 s, rtol 1e-9: this path 6.4e-8 from a 1e-12 solution of its own, the reference 4.7e-7, the
-two 5.4e-7 apart: the reference closes the latch at the end of its first step past the crossing). The
-controls at every stage are the law's command with the law state frozen over the step (as the
-reference), the bank flown by its sine and cosine (:func:`.kernels.law_command_sc`: no arc cosine per
-stage); the law state advances once per accepted step, at its end (from the accepted trial's last
-stage, at the step's end). 003 kernel at rtol 1e-9: ~1.5 ms, 9,258 RHS calls (529 accepted + 120
-rejected steps), of which the outputs every second (the three extra stages of the dense output per
-step, the law at each output) take ~0.4 ms. Stops are located on the 7th-order dense output by Brent's
+reference on speed, the aerodynamic tables on Mach and α, the atmosphere's layer boundaries on altitude:
+:func:`.packing.atmosphere_kinks`) have kinks at their nodes, and a step whose error estimate spans one
+is usually rejected (003 guided entry: 583 rejected steps of 1239, 430 of them across a node of the
+120-node drag reference); here a step's first trial ends at the next node when its crossing falls inside
+it (:func:`.kernels.node_time_near`: each table's variable extrapolated from the step's start with the
+acceleration of its rate since the last step's start, a node within :data:`NODE_MIN_FRACTION` of the
+step passed over for the next one of its table), so the kink lies on a step boundary; where the first
+trial is rejected and a node was passed over just ahead (the last step ended short of it), the second
+trial ends on that node; a tiny cut is followed by the rest of the step proposed before it
+(:data:`NODE_TINY_FRACTION`). The reference's lowest speed, where drag tracking's bank drops to zero, is
+a jump of the right-hand side: a step ends just short of it and the next, short, crosses it
+(:data:`.kernels.JUMP_MARGIN`). Drag tracking's capture latch is located on the dense output
+(:func:`_fly_loop`) instead of being resolved by rejected steps. The steps then differ from the
+reference's where a node or the capture is crossed; both are solutions to the tolerance (003 to 1200 s,
+rtol 1e-9: this path 6.4e-8 from a 1e-12 solution of its own before the node times were extrapolated
+with the acceleration, the reference 4.7e-7: the reference closes the latch at the end of its first step
+past the crossing). The controls at every stage are the law's command with the law state frozen over
+the step (as the reference), the bank flown by its sine and cosine (:func:`.kernels.law_command_sc`: no
+arc cosine per stage); the law state advances once per accepted step, at its end (from the accepted
+trial's last stage, at the step's end). 003 kernel at rtol 1e-9, to the ground: 6,066 RHS calls, 387
+accepted + 32 rejected steps (9,258, 529 + 120 with the linear node times, no atmosphere nodes and
+every step's first trial only cut); the outputs every second take the three extra stages of the dense
+output per step and the law at each output. Stops are located on the 7th-order dense output by Brent's
 method to 4 ε, the accuracy of the reference's ``brentq``. The step loop runs on borrowed views of its
 arrays (:func:`.kernels.borrowed`) and without the NRT (``_nrt=False``: no reference-count calls).
 """
@@ -43,6 +49,7 @@ from reentry.trajectory.kernels import (
     S_REF,
     W_HOLD,
     W_MARGIN,
+    W_NODE_SKIP,
     air_data,
     borrowed,
     derivative_q,
@@ -54,14 +61,19 @@ from reentry.trajectory.kernels import (
     state_trig,
 )
 
-#: a trial step is cut to end at the predicted crossing of a table node (:func:`.kernels.node_time`) when
-#: that falls within the step, beyond this fraction of it (a kink at a step's very start costs nothing)
+#: a trial step is cut to end at the predicted crossing of a table node (:func:`.kernels.node_time_near`)
+#: when that falls within the step; a node closer than this fraction of the step is passed over (the last
+#: step ended just short of it: a kink that close to the start costs an error of its distance times the
+#: step) and the next node of its table counts (003: 8,529 RHS calls instead of 9,258)
 NODE_MIN_FRACTION = 1e-3
 #: a cut step shorter than this fraction of the step proposed before the cut (the step ended just short of
 #: the node the previous one was cut at, its crossing extrapolated linearly) is followed by the rest of the
 #: proposed step, not by the controller's at most 10x of the tiny one (003 guided entry: 561 accepted +
 #: 138 rejected steps instead of 621 + 138, the ~6 steps that grew back from each tiny one saved)
 NODE_TINY_FRACTION = 0.02
+#: no cut shorter than this many times the smallest step (10 ulp of t): a node that close to the start is
+#: on it (000 glider: a node 1e-12 s ahead, cut to, failed the flight with a step below the smallest)
+NODE_FLOOR = 1e3
 
 _EPS4 = 4.0 * np.finfo(float).eps
 _stop_values = njit(cache=True, error_model="numpy")(stop_values)
@@ -135,6 +147,8 @@ def _combine(K, coef, row, s, y, h, out):
         a0 = a1 = a2 = a3 = a4 = a5 = a6 = 0.0
         for j in range(s):
             c = coef[row, j]
+            if c == 0.0:
+                continue
             a0 += K[j, 0] * c
             a1 += K[j, 1] * c
             a2 += K[j, 2] * c
@@ -199,23 +213,49 @@ def dense_coefficients(t_old, h, y_old, y, f_old, K, tab, d, w, fac, F, work, f)
         F[0, i] = dy
         F[1, i] = h * f_old[i] - dy
         F[2, i] = 2.0 * dy - h * (K[n_st, i] + f_old[i])
-        for r in range(dd.shape[0]):
-            acc = 0.0
-            for j in range(dd.shape[1]):
-                acc += dd[r, j] * K[j, i]
-            F[3 + r, i] = h * acc
+    for r in range(dd.shape[0]):
+        _weighted_sum(K, dd, r, dd.shape[1], h, F[3 + r])
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _weighted_sum(K, coef, row, s, h, out):
+    """out = h Σ_j<s coef[row, j] K[j], each component summed over j in order (as :func:`_combine`, the
+    spherical state's seven sums side by side)"""
+    if out.size == 7:
+        a0 = a1 = a2 = a3 = a4 = a5 = a6 = 0.0
+        for j in range(s):
+            c = coef[row, j]
+            a0 += c * K[j, 0]
+            a1 += c * K[j, 1]
+            a2 += c * K[j, 2]
+            a3 += c * K[j, 3]
+            a4 += c * K[j, 4]
+            a5 += c * K[j, 5]
+            a6 += c * K[j, 6]
+        out[0], out[1], out[2], out[3] = h * a0, h * a1, h * a2, h * a3
+        out[4], out[5], out[6] = h * a4, h * a5, h * a6
+        return
+    for i in range(out.size):
+        acc = 0.0
+        for j in range(s):
+            acc += coef[row, j] * K[j, i]
+        out[i] = h * acc
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
 def dense_at(t, t_old, h, y_old, F, out):
-    """the dense output at t (SciPy's Dop853DenseOutput)"""
+    """the dense output at t (SciPy's Dop853DenseOutput: Σ_k F[6-k] alternately times x and 1 - x, from the
+    highest row, for its 7 rows)"""
     x = (t - t_old) / h
-    n_f = F.shape[0]
+    u = 1.0 - x
     for i in range(y_old.size):
-        acc = 0.0
-        for k in range(n_f):
-            acc += F[n_f - 1 - k, i]
-            acc *= x if k % 2 == 0 else 1.0 - x
+        acc = (0.0 + F[6, i]) * x
+        acc = (acc + F[5, i]) * u
+        acc = (acc + F[4, i]) * x
+        acc = (acc + F[3, i]) * u
+        acc = (acc + F[2, i]) * x
+        acc = (acc + F[1, i]) * u
+        acc = (acc + F[0, i]) * x
         out[i] = acc + y_old[i]
 
 
@@ -300,11 +340,18 @@ def _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, wor
     rejected, calls = False, 0
     # the piecewise-linear tables put kinks in the right-hand side, which an error estimate across one
     # rejects: the first trial ends at the next node when its crossing, extrapolated from K[0], is inside
-    tau = node_time_near(y, K[0], d, fac, w)
+    tau = node_time_near(t, y, K[0], d, fac, w, NODE_MIN_FRACTION * h_abs)
     h_pre = h_abs
-    cut = NODE_MIN_FRACTION * h_abs < tau < h_abs
+    # a cut or a step onto a node passed over no shorter than this: a node closer than that lies on the
+    # step's start (the last step ended within round-off of it), and a step below min_step fails
+    floor = NODE_FLOOR * min_step
+    cut = floor < tau < h_abs
     if cut:
         h_abs = tau
+    # a node passed over just ahead (the last step ended short of it): where the first trial is
+    # rejected, the second ends on it (a kink close to a step's start still costs an error of its
+    # distance times the step, which a strong one, the α schedule's, can keep above 1 for ten retrials)
+    skip = w[W_NODE_SKIP]
     while True:
         # written so that a NaN step (from a NaN error estimate) also ends the loop as a failure
         if not h_abs >= min_step:
@@ -322,6 +369,10 @@ def _accepted_step(t, y, h_abs, t_max, K, tab, d, w, fac, rtol, atol, y_new, wor
             if cut and not rejected and h_abs < NODE_TINY_FRACTION * h_pre:
                 h_next = max(h_next, h_pre - h_abs)
             return t_new, h_next, calls
+        if not rejected and floor < skip < h_abs:
+            # a tiny cut onto the node passed over: afterwards the rest of the step proposed
+            h_abs, cut, skip = skip, True, math.inf
+            continue
         # a non-finite error estimate (NaN state or forces) shrinks the step like a large error
         h_abs *= max(0.2, 0.9 * err ** (-1.0 / 8.0)) if np.isfinite(err) else 0.2
         rejected = True

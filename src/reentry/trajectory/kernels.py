@@ -37,8 +37,21 @@ from numba import njit
 from numba.core import cgutils
 from numba.extending import intrinsic
 
+from reentry.trajectory.lookup import (  # noqa: F401  (re-exported: tests and the compiled copies use them)
+    _bilinear_cell,
+    _find,
+    _find_near,
+    bilinear2,
+    bilinear_near,
+    interp1,
+    interp_near,
+)
+
 FloatArray = np.ndarray
 
+#: :func:`node_time_near`: a step ends this fraction of its length short of the speed where drag tracking
+#: ends (a jump of the bank), the extrapolation's error smaller
+JUMP_MARGIN = 1e-6
 #: law kinds of :class:`CompiledLaw`
 SCHEDULE, DRAG_TRACKING = 0, 1
 #: lateral modes of a drag-tracking law: none (bank on the positive side), one side, dead-band reversals
@@ -77,7 +90,10 @@ AERO_NM, AERO_NA, AERO_AT, LAW_AT = range(12, 16)
 SAME_AERO = 16
 #: offset of the atmosphere's density at its nodes, exp(ln ρ) (:func:`air`)
 ATM_RHO = 17
-HEADER = 18
+#: offset and count of the altitudes [m] of the atmosphere table's kinks (a layer boundary's nodes, where
+#: the slope of ln ρ or a jumps: :func:`.packing.atmosphere_kinks`), nodes of :func:`node_time_near`
+ATM_KINK_AT, ATM_NK = 18, 19
+HEADER = 20
 # Layout of the work array ``w`` of a flight (:func:`law_state`): the law state frozen over the step
 # (3) and the new one (3); the Mach number, α and (C_L, C_D) of the law's last table lookup; the table
 # intervals found by the last lookup on each axis (hints: the next lookup starts there and walks, a step
@@ -88,7 +104,14 @@ H_AERO_M, H_AERO_A, H_LAW_M, H_LAW_A, H_SCHED, H_REF = range(10, 16)
 # adaptive path's stages before the capture, which it locates on the dense output) and W_MARGIN (the
 # condition's margin at the last command, min(a_D - capture drag, ḣ - ḣ_ref): captured when >= 0)
 W_HOLD, W_MARGIN = 16, 17
-W_SIZE = 18
+# the time of the last :func:`node_time_near` call (NaN: none yet) and the rates of speed, altitude and
+# Mach it found there (their accelerations by a difference at the next call)
+W_NODE_T, W_NODE_V, W_NODE_H, W_NODE_M = 18, 19, 20, 21
+#: the interval of the last lookup on the atmosphere's kinks (a hint, as H_AERO_M…)
+H_ATM = 22
+#: :func:`node_time_near`'s time [s] to the nearest node it passed over (within its lead; inf: none)
+W_NODE_SKIP = 23
+W_SIZE = 24
 # law block, from D[LAW_AT]: kind, variable, points, reference rows, gains (13), normal (3), state0 (3),
 # law-aero sizes, then points, α, σ, reference speed, drag, slope, law-aero Mach, α, C_L, C_D
 L_KIND, L_VAR, L_NP, L_NR, L_GAINS, L_NORMAL, L_STATE0, L_NM, L_NA, L_DATA = 0, 1, 2, 3, 4, 17, 20, 23, 24, 25
@@ -114,94 +137,6 @@ def borrowed(typingctx, arr):
     return arr(arr), codegen
 
 
-@njit(cache=True, inline="always", error_model="numpy")
-def _find(x, d, o, n):
-    """i with d[o+i] <= x < d[o+i+1] (0 <= i <= n-2), x within the axis"""
-    lo, hi = 0, n
-    while lo < hi:
-        mid = (lo + hi) >> 1
-        if d[o + mid] <= x:
-            lo = mid + 1
-        else:
-            hi = mid
-    return min(max(lo - 1, 0), n - 2)
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _find_near(x, d, o, n, w, k):
-    """:func:`_find`'s interval, walked from the one stored in w[k] (updated): the same i for any x
-    within the axis"""
-    i = min(max(int(w[k]), 0), n - 2)
-    while i < n - 2 and d[o + i + 1] <= x:
-        i += 1
-    while i > 0 and d[o + i] > x:
-        i -= 1
-    w[k] = i
-    return i
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def interp_near(x, d, ox, oy, n, w, k, oz):
-    """:func:`interp1` of the values at d[oy:oy+n] and at d[oz:oz+n] on one axis, one hinted search
-    (:func:`_find_near`)"""
-    if x <= d[ox]:
-        return d[oy], d[oz]
-    if x >= d[ox + n - 1]:
-        return d[oy + n - 1], d[oz + n - 1]
-    i = _find_near(x, d, ox, n, w, k)
-    f = x - d[ox + i]
-    dx = d[ox + i + 1] - d[ox + i]
-    return d[oy + i] + f * ((d[oy + i + 1] - d[oy + i]) / dx), d[oz + i] + f * (
-        (d[oz + i + 1] - d[oz + i]) / dx
-    )
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def bilinear_near(x, y, d, o, nx, ny, w, kx, ky):
-    """:func:`bilinear2` with the hinted searches of :func:`_find_near`"""
-    oy = o + nx
-    x = min(max(x, d[o]), d[o + nx - 1])
-    y = min(max(y, d[oy]), d[oy + ny - 1])
-    i, j = _find_near(x, d, o, nx, w, kx), _find_near(y, d, oy, ny, w, ky)
-    return _bilinear_cell(x, y, d, o, nx, ny, i, j)
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def interp1(x, d, ox, oy, n):
-    """np.interp of the axis d[ox:ox+n] and values d[oy:oy+n]: piecewise linear, held beyond the ends"""
-    if x <= d[ox]:
-        return d[oy]
-    if x >= d[ox + n - 1]:
-        return d[oy + n - 1]
-    i = _find(x, d, ox, n)
-    return d[oy + i] + (x - d[ox + i]) * ((d[oy + i + 1] - d[oy + i]) / (d[ox + i + 1] - d[ox + i]))
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def bilinear2(x, y, d, o, nx, ny):
-    """C_L, C_D tables (nx, ny) at d[o + 2nx... ] on the axes d[o:o+nx], d[o+nx:o+nx+ny], bilinear,
-    clamped at the edges"""
-    oy = o + nx
-    x = min(max(x, d[o]), d[o + nx - 1])
-    y = min(max(y, d[oy]), d[oy + ny - 1])
-    i, j = _find(x, d, o, nx), _find(y, d, oy, ny)
-    return _bilinear_cell(x, y, d, o, nx, ny, i, j)
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _bilinear_cell(x, y, d, o, nx, ny, i, j):
-    """the two tables of :func:`bilinear2` interpolated in cell (i, j), (x, y) already clamped"""
-    oy = o + nx
-    u = (x - d[o + i]) / (d[o + i + 1] - d[o + i])
-    v = (y - d[oy + j]) / (d[oy + j + 1] - d[oy + j])
-    w00, w10, w01, w11 = (1 - u) * (1 - v), u * (1 - v), (1 - u) * v, u * v
-    ta = oy + ny + i * ny + j
-    tb = ta + nx * ny
-    a = d[ta] * w00 + d[ta + ny] * w10 + d[ta + 1] * w01 + d[ta + ny + 1] * w11
-    b = d[tb] * w00 + d[tb + ny] * w10 + d[tb + 1] * w01 + d[tb + ny + 1] * w11
-    return a, b
-
-
 #: largest |x| for which :func:`air` takes exp(x) as its Taylor polynomial to x⁵ (error x⁶/720 < 6e-18)
 EXP_SMALL = 4e-3
 
@@ -214,7 +149,9 @@ def air(h, d):
     (the same ρ to rounding, ~2e-16; the sum ln ρ_i + x of the library form rounds at ~1e-15)"""
     n = int(d[ATM_N])
     s = min(max((h - d[ATM_H0]) * (1.0 / d[ATM_DH]), 0.0), n - 1.0)
-    i = min(int(s), n - 2)
+    # max(…, 0): a NaN altitude passes the clamps and int(NaN) is the most negative integer, an index
+    # far outside the table (a segmentation fault); node 0 then, the NaN carried on by frac
+    i = max(min(int(s), n - 2), 0)
     frac = s - i
     lr, sa = int(d[ATM_LOG_RHO]) + i, int(d[ATM_SOUND]) + i
     x = frac * (d[lr + 1] - d[lr])
@@ -368,80 +305,141 @@ def derivative_q(y, r, v, qs_m, mach, alpha, sb, cb, d, w, fac, trig, out):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _time_to_node(x, rate, d, o, n, w, k):
-    """time [s] for x, moving at ``rate``, to reach the next node of the axis d[o:o+n] ahead of it (inf
-    when none is ahead); the interval found from the hint w[k] (:func:`_find_near`)"""
+def _time_to_node(x, rate, acc, d, o, n, w, k, lead):
+    """time [s] for x, moving at ``rate`` with acceleration ``acc``, to reach the first node of the axis
+    d[o:o+n] ahead of where it is after ``lead`` [s] (inf when none is ahead; the root of the quadratic,
+    the linear time where it has none); the interval found from the hint w[k] (:func:`_find_near`). The
+    time of the nearest node passed over (within the lead) lowers w[W_NODE_SKIP]."""
+    x_lead = x + rate * lead
     if rate > 0.0:
-        if x >= d[o + n - 1]:
+        if x_lead < d[o]:
+            j = 0
+        elif x_lead >= d[o + n - 1]:
+            j = n
+        else:
+            j = _find_near(x_lead, d, o, n, w, k) + 1
+        s = j - 1  # nodes in (x, x_lead] are passed over: the nearest is the first above x
+        while s > 0 and d[o + s - 1] > x:
+            s -= 1
+        if s >= 0 and d[o + s] > x:
+            w[W_NODE_SKIP] = min(w[W_NODE_SKIP], _reach_time(d[o + s] - x, rate, acc))
+        if j >= n:
             return math.inf
-        j = 0 if x < d[o] else _find_near(x, d, o, n, w, k) + 1
-        return (d[o + j] - x) / rate
-    if rate < 0.0:
-        if x <= d[o]:
-            return math.inf
-        if x > d[o + n - 1]:
+    elif rate < 0.0:
+        if x_lead <= d[o]:
+            j = -1
+        elif x_lead > d[o + n - 1]:
             j = n - 1
         else:
-            j = _find_near(x, d, o, n, w, k)
-            j = j if d[o + j] < x else j - 1
-        return (d[o + j] - x) / rate if j >= 0 else math.inf
-    return math.inf
+            j = _find_near(x_lead, d, o, n, w, k)
+            j = j if d[o + j] < x_lead else j - 1
+        s = j + 1  # nodes in [x_lead, x) are passed over: the nearest is the last below x
+        while s < n - 1 and d[o + s + 1] < x:
+            s += 1
+        if s < n and d[o + s] < x:
+            w[W_NODE_SKIP] = min(w[W_NODE_SKIP], _reach_time(d[o + s] - x, rate, acc))
+        if j < 0:
+            return math.inf
+    else:
+        return math.inf
+    return _reach_time(d[o + j] - x, rate, acc)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _reach_time(gap, rate, acc):
+    """time [s] to cover ``gap`` at ``rate`` with acceleration ``acc`` (same sign as the rate): the root
+    of gap = rate τ + acc τ²/2 nearer zero, in the form without cancellation; gap / rate where none"""
+    disc = rate * rate + 2.0 * acc * gap
+    if acc == 0.0 or not disc > 0.0:
+        return gap / rate
+    return 2.0 * gap / (rate + math.copysign(math.sqrt(disc), rate))
 
 
 @njit(cache=True, error_model="numpy")
 def node_time(y, f, d, fac):
     """Predicted time [s] from the state y, moving at dy/dt = f, to the next node of a piecewise-linear
-    table the right-hand side reads (each table's variable extrapolated linearly): the law's schedule
+    table the right-hand side reads (each table's variable extrapolated linearly): the atmosphere's
+    kinks (altitude, :data:`ATM_KINK_AT`), the law's schedule
     (speed, Mach or altitude; its α too), the drag-tracking reference (speed) and the law's and the
     vehicle's aerodynamic tables (Mach, α; α as the schedule's α_ref, the vehicle's α axis only where
     the law flies α_ref itself). The right-hand side has a kink there; inf when none is ahead."""
-    return node_time_near(y, f, d, fac, law_state(d))
+    return node_time_near(0.0, y, f, d, fac, law_state(d), 0.0)
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
-def node_time_near(y, f, d, fac, w):
-    """:func:`node_time` with the tables' intervals walked from the hints of the flight's work array
-    ``w`` (updated; the same intervals, so the same time, as the bisections of :func:`_find`); the
-    law's aerodynamic tables skipped where they are the vehicle's (:data:`SAME_AERO`: the same nodes)"""
+def node_time_near(t, y, f, d, fac, w, lead):
+    """:func:`node_time` at time t [s] of the first node of each table beyond the ``lead`` [s] (a node
+    that close is passed over: the next one of its table counts), each variable extrapolated with the
+    acceleration of its rate since the last call (``W_NODE_T``; linearly at the first), the tables'
+    intervals walked from the hints of the flight's work array ``w`` (updated; the same intervals, so
+    the same time, as the bisections of :func:`_find`); the law's aerodynamic tables skipped where they
+    are the vehicle's (:data:`SAME_AERO`: the same nodes)"""
     if d[PLANAR] != 0.0:
         v, v_dot, h, h_dot = y[2], f[2], y[1], f[1]
     else:
         v, v_dot, h, h_dot = y[3], f[3], y[0] - d[RADIUS], f[0]
     n_atm = int(d[ATM_N])
     s = min(max((h - d[ATM_H0]) / d[ATM_DH], 0.0), n_atm - 1.0)
-    i = min(int(s), n_atm - 2)
+    i = max(min(int(s), n_atm - 2), 0)  # a NaN altitude: node 0, as in air
     sa = int(d[ATM_SOUND]) + i
     a = d[sa] + (s - i) * (d[sa + 1] - d[sa])
     a_dot = (d[sa + 1] - d[sa]) / d[ATM_DH] * h_dot
     mach, mach_dot = v / a, v_dot / a - v * a_dot / (a * a)
+    # the rates' accelerations since the last call (none at the first, or after a NaN)
+    dt = t - w[W_NODE_T]
+    v_acc, h_acc, m_acc = 0.0, 0.0, 0.0
+    if dt > 0.0:
+        v_acc = (v_dot - w[W_NODE_V]) / dt
+        h_acc = (h_dot - w[W_NODE_H]) / dt
+        m_acc = (mach_dot - w[W_NODE_M]) / dt
+        v_acc = v_acc if math.isfinite(v_acc) else 0.0
+        h_acc = h_acc if math.isfinite(h_acc) else 0.0
+        m_acc = m_acc if math.isfinite(m_acc) else 0.0
+    w[W_NODE_T], w[W_NODE_V], w[W_NODE_H], w[W_NODE_M] = t, v_dot, h_dot, mach_dot
+    w[W_NODE_SKIP] = math.inf
     o = int(d[LAW_AT])
     var, n = d[o + L_VAR], int(d[o + L_NP])
-    x, x_dot = (v, v_dot) if var == 0.0 else ((mach, mach_dot) if var == 1.0 else (h, h_dot))
+    if var == 0.0:
+        x, x_dot, x_acc = v, v_dot, v_acc
+    elif var == 1.0:
+        x, x_dot, x_acc = mach, mach_dot, m_acc
+    else:
+        x, x_dot, x_acc = h, h_dot, h_acc
     p = o + L_DATA
-    tau = _time_to_node(x, x_dot, d, p, n, w, H_SCHED)
+    tau = _time_to_node(x, x_dot, x_acc, d, p, n, w, H_SCHED, lead)
     # α_ref and its rate on the schedule's interval (interp1's value, from the same interval)
     if x <= d[p] or x >= d[p + n - 1]:
-        alpha0, alpha_dot = interp1(x, d, p, p + n, n), 0.0
+        alpha0, alpha_dot, alpha_acc = interp1(x, d, p, p + n, n), 0.0, 0.0
     else:
         j = _find_near(x, d, p, n, w, H_SCHED)
         slope = (d[p + n + j + 1] - d[p + n + j]) / (d[p + j + 1] - d[p + j])
-        alpha0, alpha_dot = d[p + n + j] + (x - d[p + j]) * slope, slope * x_dot
+        alpha0, alpha_dot, alpha_acc = d[p + n + j] + (x - d[p + j]) * slope, slope * x_dot, slope * x_acc
     oa, nm, na = int(d[AERO_AT]), int(d[AERO_NM]), int(d[AERO_NA])
-    tau = min(tau, _time_to_node(mach, mach_dot, d, oa, nm, w, H_AERO_M))
+    tau = min(tau, _time_to_node(mach, mach_dot, m_acc, d, oa, nm, w, H_AERO_M, lead))
     tracking = d[o + L_KIND] == DRAG_TRACKING
     alpha_nodes = not tracking or d[o + L_GAINS + 2] == 0.0
     if alpha_nodes:
-        tau = min(tau, _time_to_node(alpha0, alpha_dot, d, oa + nm, na, w, H_AERO_A))
+        tau = min(tau, _time_to_node(alpha0, alpha_dot, alpha_acc, d, oa + nm, na, w, H_AERO_A, lead))
     if tracking:
         nr = int(d[o + L_NR])
         ref = p + 3 * n
-        tau = min(tau, _time_to_node(v, v_dot, d, ref, nr, w, H_REF))
+        tau = min(tau, _time_to_node(v, v_dot, v_acc, d, ref, nr, w, H_REF, lead))
+        if w[0] != 0.0 and v > d[ref] and v_dot < 0.0:
+            # the reference's lowest speed ends the tracked bank (σ = 0 below it): a jump of the
+            # right-hand side, which must not lie inside a step or at its start (a step's first stage on
+            # its far side is an error of the jump times the step). A step ends just short of it, the
+            # next one, short, crosses it (JUMP_MARGIN)
+            t_jump = _reach_time(d[ref] - v, v_dot, v_acc)
+            tau = min(tau, t_jump * (1.0 - JUMP_MARGIN) if t_jump > lead else 2.0 * t_jump)
         ol, lm, la = ref + 3 * nr, int(d[o + L_NM]), int(d[o + L_NA])
         same = d[SAME_AERO] != 0.0
         if not same:
-            tau = min(tau, _time_to_node(mach, mach_dot, d, ol, lm, w, H_LAW_M))
+            tau = min(tau, _time_to_node(mach, mach_dot, m_acc, d, ol, lm, w, H_LAW_M, lead))
         if not (same and alpha_nodes):
-            tau = min(tau, _time_to_node(alpha0, alpha_dot, d, ol + lm, la, w, H_LAW_A))
+            tau = min(tau, _time_to_node(alpha0, alpha_dot, alpha_acc, d, ol + lm, la, w, H_LAW_A, lead))
+    n_kink = int(d[ATM_NK])
+    if n_kink > 0:
+        tau = min(tau, _time_to_node(h, h_dot, h_acc, d, int(d[ATM_KINK_AT]), n_kink, w, H_ATM, lead))
     return tau
 
 
@@ -570,5 +568,5 @@ def law_state(d):
     w = np.zeros(W_SIZE)
     for i in range(3):
         w[i] = w[3 + i] = d[o + i]
-    w[W_MACH] = w[W_ALPHA] = math.nan
+    w[W_MACH] = w[W_ALPHA] = w[W_NODE_T] = math.nan
     return w

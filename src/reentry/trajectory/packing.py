@@ -7,6 +7,8 @@ import numpy as np
 
 from reentry.trajectory.kernels import (
     ATM_H0,
+    ATM_KINK_AT,
+    ATM_NK,
     ATM_RHO,
     HEADER,
     L_DATA,
@@ -49,7 +51,48 @@ def pack(sysp, atm, aero, law: CompiledLaw) -> FloatArray:
     parts += [law.reference.ravel(), lm, la, lcl.ravel(), lcd.ravel()]
     head[ATM_RHO] = sum(np.asarray(x).size for x in parts)
     parts.append(np.exp(np.asarray(log_rho, float)))
+    kinks = atmosphere_kinks(h0, dh, log_rho, sound)
+    head[ATM_KINK_AT], head[ATM_NK] = head[ATM_RHO] + n_atm, kinks.size
+    parts.append(kinks)
     return np.ascontiguousarray(np.concatenate([np.asarray(x, float).ravel() for x in parts]))
+
+
+#: a node of the atmosphere table is a kink where the change of its slope (of ln ρ or of a) is more than
+#: this many times the larger of those :data:`KINK_GAP` nodes to either side (US76: its layer boundaries,
+#: 1e3 to 1e5 times the changes within the layers, which come from their curvature)
+KINK_RATIO = 30.0
+KINK_GAP = 3
+
+
+def atmosphere_kinks(h0: float, dh: float, log_rho, sound) -> FloatArray:
+    """Altitudes [m] of the tabulated atmosphere's kinks, ascending: the nodes where the slope of ln ρ or
+    of the speed of sound changes by more than :data:`KINK_RATIO` times the changes a few nodes off (a
+    layer boundary of a piecewise-linear temperature profile). The right-hand side has a kink there,
+    which a DOP853 step across it rejects (003: the US76 boundaries at 11, 20, 32, 47, 51, 71, 86 and
+    100 km, two nodes each where the boundary falls between them). Cached per table (by identity)."""
+    key = (id(log_rho), id(sound), float(h0), float(dh))
+    hit = _KINKS.get(key)
+    if hit is not None and hit[0] is log_rho and hit[1] is sound:
+        return hit[2]
+    hit_nodes = np.zeros(np.size(log_rho), bool)
+    g = KINK_GAP
+    for t in (np.asarray(log_rho, float), np.asarray(sound, float)):
+        if t.size < 2 * g + 3:
+            continue
+        change = np.abs(np.diff(t, 2))  # at nodes 1 … n-2
+        pad = np.full(g, np.nan)
+        before, after = np.concatenate([pad, change[:-g]]), np.concatenate([change[g:], pad])
+        near = np.fmax(before, after)  # one side only at the table's ends
+        floor = 1e-6 * np.max(np.abs(np.diff(t)))
+        hit_nodes[1:-1] |= change > KINK_RATIO * near + floor
+    out = float(h0) + float(dh) * np.nonzero(hit_nodes)[0]
+    if len(_KINKS) >= 16:
+        _KINKS.pop(next(iter(_KINKS)))
+    _KINKS[key] = (log_rho, sound, out)
+    return out
+
+
+_KINKS: dict = {}
 
 
 def aero_pack(aero) -> tuple:
