@@ -19,12 +19,12 @@ a jump of the right-hand side: a step ends just short of it and the next, short,
 (:data:`.kernels.JUMP_MARGIN`). Drag tracking's capture latch is located on the dense output
 (:func:`_fly_loop`) instead of being resolved by rejected steps. The steps then differ from the
 reference's where a node or the capture is crossed; both are solutions to the tolerance (003 to 1200 s,
-rtol 1e-9: this path 6.4e-8 from a 1e-12 solution of its own before the node times were extrapolated
-with the acceleration, the reference 4.7e-7: the reference closes the latch at the end of its first step
-past the crossing). The controls at every stage are the law's command with the law state frozen over
-the step (as the reference), the bank flown by its sine and cosine (:func:`.kernels.law_command_sc`: no
-arc cosine per stage); the law state advances once per accepted step, at its end (from the accepted
-trial's last stage, at the step's end). 003 kernel at rtol 1e-9, to the ground: 6,066 RHS calls, 387
+rtol 1e-9: this path 9.2e-8 from a 1e-12 solution, 6.4e-8 with the linear node times and their 35 % more
+RHS calls; the reference 4.7e-7: it closes the latch at the end of its first step past the crossing).
+The controls at every stage are the law's command with the law state frozen over the step (as the
+reference), the bank flown by its sine and cosine (:func:`.kernels.law_command_sc`: no arc cosine per
+stage); the law state advances once per accepted step, at its end (from the accepted trial's last stage,
+at the step's end). 003 kernel at rtol 1e-9, to the ground: 6,066 RHS calls, 387
 accepted + 32 rejected steps (9,258, 529 + 120 with the linear node times, no atmosphere nodes and
 every step's first trial only cut); the outputs every second take the three extra stages of the dense
 output per step and the law at each output. Stops are located on the 7th-order dense output by Brent's
