@@ -26,7 +26,7 @@ FOUR_PI = 4.0 * math.pi
 # ---------------------------------------------------------------------------------------------- kernels
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, error_model="numpy")
 def _solid_angle_triangle(px, py, pz, a, b, c):
     """Signed solid angle of triangle (a, b, c) seen from P (Van Oosterom & Strackee); negative when P is
     on the side the right-handed normal (b − a) × (c − a) points to."""
@@ -39,7 +39,7 @@ def _solid_angle_triangle(px, py, pz, a, b, c):
     return _solid_angle_from(px, py, pz, a, b, c, l1, l2, l3)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, error_model="numpy")
 def _solid_angle_from(px, py, pz, a, b, c, l1, l2, l3):
     """:func:`_solid_angle_triangle` with the distances l1, l2, l3 from P to the corners given."""
     r1x, r1y, r1z = a[0] - px, a[1] - py, a[2] - pz
@@ -112,7 +112,7 @@ def _edge_frames(corners, nverts, normals):
     return length, inward
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, error_model="numpy")
 def _edge_log(px, py, pz, a, edge, inward, ra, rb):
     """One edge's term δ ln((r_a + r_b + l) / (r_a + r_b − l)) of Newman's source integral."""
     if edge < 1e-300:
@@ -151,7 +151,7 @@ def _near_integrals(px, py, pz, corners, nv, normal, centroid, length, inward, s
 
 
 @njit(cache=True, parallel=True)
-def _influence(points, corners, nverts, normals, centroids, areas, diameters, far, self_index):
+def _influence_kernel(points, corners, nverts, normals, centroids, areas, diameters, far, self_index):
     """Doublet D (1/4π ∫ n·(P−q)/r³) and source S (−1/4π ∫ 1/r) influence of every panel on every point.
 
     ``self_index[i]`` is the panel on which point i lies (−1: none); its doublet term is −1/2 (the point
@@ -230,7 +230,7 @@ def _point_row(px, py, pz, cx, cy, cz, nx, ny, nz, scaled, drow, srow):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def _reduced_influence(
+def _reduced_influence_kernel(
     points, corners, nverts, normals, centroids, areas, diameters, far, self_index, column, signs
 ):
     """The doublet influence summed into mirror-reduced columns, and the source influence applied to
@@ -290,6 +290,23 @@ def _reduced_influence(
             rhs[i, 1] = _dot(srow, ny)
             rhs[i, 2] = _dot(srow, nz)
     return amat, rhs
+
+
+def _call(kernel, *args):
+    """``kernel(*args)`` with every array writable and C-contiguous (a copy only of one that is not: a
+    mesh's arrays are read-only), so that the kernel is compiled for one signature, not again for a
+    read-only variant of the same arrays."""
+    return kernel(*(np.require(a, requirements="CW") if isinstance(a, np.ndarray) else a for a in args))
+
+
+def _influence(*args):
+    """:func:`_influence_kernel` of the same arguments, through :func:`_call`."""
+    return _call(_influence_kernel, *args)
+
+
+def _reduced_influence(*args):
+    """:func:`_reduced_influence_kernel` of the same arguments, through :func:`_call`."""
+    return _call(_reduced_influence_kernel, *args)
 
 
 def _flat_panels(mesh: Mesh) -> tuple[FloatArray, NDArray[np.int64], FloatArray, FloatArray]:

@@ -135,7 +135,7 @@ def _lookup(temps, vals, count, j, x):
     return vals[j, i - 1] + w * (vals[j, i] - vals[j, i - 1])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _lookup_near(temps, vals, count, j, x, at, cell):
     """:func:`_lookup` starting from the interval ``at[cell]`` found at the last step (temperatures move
     little per step, so the search is a step or two, not a scan of the table); updates ``at[cell]``.
@@ -202,7 +202,7 @@ def _eliminate(j, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta):
     return b[0] + c[0] * beta[1] if n > 1 else b[0]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _rhs_cell(i, p, n, temp, cap, g, g_in, t_in, flux_old, theta):
     """Cell i's right-hand side in panel column p of a block: stored heat and the explicit part of the
     fluxes between cells, the inner face's (i = n − 1) and the surface's (i = 0). Backward Euler (θ = 1)
@@ -502,12 +502,14 @@ def solve_conduction(
     interface[np.nonzero(np.diff(layer_of))[0]] = stack.contact_resistance
     _, rc = _props(stack, layer_of, temp0)
     e0 = (rc * dx * temp0).sum(axis=1)
-    ts, tb, qs, temp, e_in = _march(
+    # every array writable and C-contiguous (a copy only of one that is not: np.broadcast_to's views and
+    # a caller's read-only arrays), so that the march is compiled for one signature, not again for each
+    args = (
         t,
-        np.ascontiguousarray(bc),
-        np.ascontiguousarray(slope),
+        bc,
+        slope,
         surface_heat_flux is not None,
-        np.ascontiguousarray(dx),
+        dx,
         layer_of.astype(np.int64),
         *_tables(stack),
         interface,
@@ -521,6 +523,8 @@ def solve_conduction(
         SCHEMES[scheme],
         stack.constant,
     )
+    writable = (np.require(a, requirements="CW") if isinstance(a, np.ndarray) else a for a in args)
+    ts, tb, qs, temp, e_in = _march(*writable)
     _, rc = _props(stack, layer_of, temp)
     stored = (rc * dx * temp).sum(axis=1) - e0
     return ConductionResult(t, ts, tb, temp, qs, stored, e_in)

@@ -252,20 +252,15 @@ def panel_heating(
     x_grid = transition_length(
         rho[:, None], v[:, None], temp[:, None], grid[None, :], transition_reynolds, edge=transition_edge
     )
+    # every array writable, C-contiguous float64 (a copy only of one that is not: a mesh's arrays are
+    # read-only, so is np.broadcast_to's view), so that the kernel is compiled for one signature
+    arrays = (mesh.normals, mesh.centroids, d, rho, v, temp, q_stag, s_stag, tw)
     q, slope, windward = _panel_flux(
-        np.ascontiguousarray(mesh.normals, dtype=float),
-        np.ascontiguousarray(mesh.centroids, dtype=float),
-        np.ascontiguousarray(d, dtype=float),
-        np.ascontiguousarray(rho, dtype=float),
-        np.ascontiguousarray(v, dtype=float),
-        np.ascontiguousarray(temp, dtype=float),
-        q_stag,
-        s_stag,
-        np.ascontiguousarray(tw),
+        *(np.require(a, np.float64, "CW") for a in arrays),
         float(nose_region if nose_region is not None else 2.0 * nose_radius),
         float(leeward_fraction),
-        grid,
-        x_grid,
+        np.require(grid, np.float64, "CW"),
+        np.require(x_grid, np.float64, "CW"),
         STEFAN_BOLTZMANN * float(emissivity),
         turbulent_origin == "virtual",
     )
