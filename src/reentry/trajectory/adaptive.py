@@ -217,7 +217,7 @@ def dense_coefficients(t_old, h, y_old, y, f_old, K, tab, d, w, fac, F, work, f)
         _weighted_sum(K, dd, r, dd.shape[1], h, F[3 + r])
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _weighted_sum(K, coef, row, s, h, out):
     """out = h Σ_j<s coef[row, j] K[j], each component summed over j in order (as :func:`_combine`, the
     spherical state's seven sums side by side)"""
@@ -539,7 +539,7 @@ def _copy(dst, src):
         dst[i] = src[i]
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def _stops(y, d, fac, limits):
     _, _, _, v, _, _, _, h, _, mach = air_data(y, d, fac)
     return _stop_values(h, v, mach, limits[0], limits[1], limits[2], limits[3])

@@ -297,10 +297,12 @@ def compiled_batch(vehicle, initial, law, y0s, factors, planet, atmosphere, stop
         return None
     nose = float(heating.nose_radius) if heating is not None else -1.0
     k = float(getattr(heating, "k", SUTTON_GRAVES_EARTH))
+    # writable C-contiguous arrays: a strided or read-only one compiles _batch again (an 'A' layout)
+    y0s, facs = np.require(y0s, float, "CW"), np.require(np.stack(factors), float, "CW")
     # runs handed to the threads in chunks as they free up, not one equal share each: a thread slowed
     # by other work on its core (or a share of long runs) no longer holds the batch up
     with numba.parallel_chunksize(BATCH_CHUNK):
-        out = _batch(y0s, float(step), float(stop.time_max), d, limits, np.stack(factors), k, nose)
+        out = _batch(y0s, float(step), float(stop.time_max), d, limits, facs, k, nose)
     peak_h = out[2] if heating is not None else np.full(y0s.shape[1], np.nan)
     return out[0], out[1], peak_h, out[3], out[4:10], out[10].astype(np.int64)
 
