@@ -118,10 +118,9 @@ def test_force_runs_a_flight_over_the_step_limit(tmp_path, monkeypatch, capsys):
     assert json.loads(capsys.readouterr().out)["stop_reason"] == "Mach threshold"
 
 
-def test_montecarlo_of_1e8_runs_is_refused_at_once(capsys):
-    start = time.perf_counter()
+def test_montecarlo_of_1e8_runs_is_refused_at_once(capsys, monkeypatch):
+    _no_vehicle_built(monkeypatch)
     assert main(["montecarlo", str(CASES / "entry_000_glider.toml"), "-n", "100000000"]) == 2
-    assert time.perf_counter() - start < 10.0
     assert "1e+08 runs" in _one_error(capsys)
 
 
@@ -201,6 +200,17 @@ def test_check_result_names_a_nan_and_keeps_unavailable_quantities_as_null():
     assert check_result({"q": math.nan}, "x", unavailable=("q",)) == {"q": None}
 
 
+def _no_vehicle_built(monkeypatch):
+    """Any vehicle mesh built from here on fails the test: a refusal "at once" comes before the work,
+    and every command's work starts with its vehicle (checked by the work done, not by a wall time)."""
+    from reentry.geometry.families.base import Family
+
+    def refuse(self, *a, **k):
+        raise AssertionError(f"the {self.name} vehicle was built before the refusal")
+
+    monkeypatch.setattr(Family, "build", refuse)
+
+
 # item 5: outputs checked writable before computing
 @pytest.mark.parametrize(
     "args",
@@ -216,11 +226,14 @@ def test_check_result_names_a_nan_and_keeps_unavailable_quantities_as_null():
         ["montecarlo", str(CASES / "entry_000_glider.toml"), "-n", "2", "--plot", "/nonexistent/f.png"],
     ],
 )  # fmt: skip
-def test_an_unwritable_output_exits_2_at_once(capsys, args):
-    start = time.perf_counter()
+def test_an_unwritable_output_exits_2_at_once(capsys, args, tmp_path, monkeypatch):
+    # the missing folder is made sure of under tmp_path: a process elsewhere on the machine had created
+    # /nonexistent itself (a cache directory), and every case then wrote its output there
+    missing = str(tmp_path / "nonexistent")
+    args = [a.replace("/nonexistent", missing) for a in args]
+    _no_vehicle_built(monkeypatch)
     assert main(args) == 2
-    assert time.perf_counter() - start < 5.0
-    assert "/nonexistent" in _one_error(capsys)
+    assert missing in _one_error(capsys)
 
 
 # item 3: the memory estimates bound what the commands really take

@@ -24,7 +24,7 @@ def test_a_failed_write_leaves_the_previous_file_whole(tmp_path):
 
 def test_unwritable_outputs_are_refused_before_the_work(tmp_path):
     with pytest.raises(InputError, match="does not exist"):
-        check_writable("/nonexistent/db.nc")
+        check_writable(tmp_path / "nonexistent" / "db.nc")
     with pytest.raises(InputError, match="is a folder"):
         check_writable(tmp_path)
     assert check_writable(tmp_path / "ok.nc") == tmp_path / "ok.nc"
