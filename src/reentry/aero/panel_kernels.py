@@ -17,6 +17,7 @@ import scipy.sparse as sp
 from numba import njit, prange
 from numpy.typing import NDArray
 
+from reentry.arrays import kernel_arrays
 from reentry.geometry.mesh import Mesh
 
 FloatArray = NDArray[np.float64]
@@ -292,21 +293,16 @@ def _reduced_influence_kernel(
     return amat, rhs
 
 
-def _call(kernel, *args):
-    """``kernel(*args)`` with every array writable and C-contiguous (a copy only of one that is not: a
-    mesh's arrays are read-only), so that the kernel is compiled for one signature, not again for a
-    read-only variant of the same arrays."""
-    return kernel(*(np.require(a, requirements="CW") if isinstance(a, np.ndarray) else a for a in args))
-
-
 def _influence(*args):
-    """:func:`_influence_kernel` of the same arguments, through :func:`_call`."""
-    return _call(_influence_kernel, *args)
+    """:func:`_influence_kernel` of the same arguments (:func:`reentry.arrays.kernel_arrays`: a mesh's
+    read-only arrays would compile the kernel again)."""
+    return _influence_kernel(*kernel_arrays(*args))
 
 
 def _reduced_influence(*args):
-    """:func:`_reduced_influence_kernel` of the same arguments, through :func:`_call`."""
-    return _call(_reduced_influence_kernel, *args)
+    """:func:`_reduced_influence_kernel` of the same arguments, through
+    :func:`reentry.arrays.kernel_arrays`."""
+    return _reduced_influence_kernel(*kernel_arrays(*args))
 
 
 def _flat_panels(mesh: Mesh) -> tuple[FloatArray, NDArray[np.int64], FloatArray, FloatArray]:

@@ -22,6 +22,7 @@ import numpy as np
 from numba import njit, prange
 from numpy.typing import ArrayLike, NDArray
 
+from reentry.arrays import kernel_arrays
 from reentry.constants import STEFAN_BOLTZMANN
 from reentry.thermal.materials import Material
 from reentry.thermal.names import CONDUCTION_SCHEMES
@@ -523,8 +524,7 @@ def solve_conduction(
         SCHEMES[scheme],
         stack.constant,
     )
-    writable = (np.require(a, requirements="CW") if isinstance(a, np.ndarray) else a for a in args)
-    ts, tb, qs, temp, e_in = _march(*writable)
+    ts, tb, qs, temp, e_in = _march(*kernel_arrays(*args))
     _, rc = _props(stack, layer_of, temp)
     stored = (rc * dx * temp).sum(axis=1) - e0
     return ConductionResult(t, ts, tb, temp, qs, stored, e_in)

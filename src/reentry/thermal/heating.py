@@ -27,6 +27,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from reentry.aero import gas
 from reentry.aero.coefficients import FlightConditions
+from reentry.arrays import kernel_arrays
 from reentry.atmosphere.base import sutherland_viscosity
 from reentry.constants import AIR_GAS_CONSTANT, CP_AIR, STEFAN_BOLTZMANN
 from reentry.errors import MeshError, ParameterError
@@ -252,15 +253,16 @@ def panel_heating(
     x_grid = transition_length(
         rho[:, None], v[:, None], temp[:, None], grid[None, :], transition_reynolds, edge=transition_edge
     )
-    # every array writable, C-contiguous float64 (a copy only of one that is not: a mesh's arrays are
-    # read-only, so is np.broadcast_to's view), so that the kernel is compiled for one signature
-    arrays = (mesh.normals, mesh.centroids, d, rho, v, temp, q_stag, s_stag, tw)
+    # every array writable, C-contiguous float64 (a mesh's arrays are read-only, so is np.broadcast_to's
+    # view), so that the kernel is compiled for one signature
+    arrays = (mesh.normals, mesh.centroids, d, rho, v, temp, q_stag, s_stag, tw, grid, x_grid)
+    *flow, grid_k, x_grid_k = kernel_arrays(*(np.asarray(a) for a in arrays), dtype=np.float64)
     q, slope, windward = _panel_flux(
-        *(np.require(a, np.float64, "CW") for a in arrays),
+        *flow,
         float(nose_region if nose_region is not None else 2.0 * nose_radius),
         float(leeward_fraction),
-        np.require(grid, np.float64, "CW"),
-        np.require(x_grid, np.float64, "CW"),
+        grid_k,
+        x_grid_k,
         STEFAN_BOLTZMANN * float(emissivity),
         turbulent_origin == "virtual",
     )

@@ -35,6 +35,7 @@ import numba
 import numpy as np
 from numba import njit, prange
 
+from reentry.arrays import kernel_arrays
 from reentry.atmosphere import US76_ATMOSPHERE
 from reentry.constants import G0, SUTTON_GRAVES_EARTH
 from reentry.planet import EARTH, Planet
@@ -298,7 +299,7 @@ def compiled_batch(vehicle, initial, law, y0s, factors, planet, atmosphere, stop
     nose = float(heating.nose_radius) if heating is not None else -1.0
     k = float(getattr(heating, "k", SUTTON_GRAVES_EARTH))
     # writable C-contiguous arrays: a strided or read-only one compiles _batch again (an 'A' layout)
-    y0s, facs = np.require(y0s, float, "CW"), np.require(np.stack(factors), float, "CW")
+    y0s, facs = kernel_arrays(y0s, np.stack(factors), dtype=np.float64)
     # runs handed to the threads in chunks as they free up, not one equal share each: a thread slowed
     # by other work on its core (or a share of long runs) no longer holds the batch up
     with numba.parallel_chunksize(BATCH_CHUNK):
