@@ -117,6 +117,32 @@ def models():
     return xv.XVModels(aero, geometry, SmoothPropulsion.of(precooled_turbojet()), air)
 
 
+def test_the_fit_keeps_every_analysed_point_the_subsonic_alpha_8_included(models):
+    """fit_surfaces (FIT_VERSION 2) interpolates each sampled vehicle's analysed forces at every Mach and
+    (α, δ_e) point, α = 8° below Mach 1.1 included. Until version 2 those were replaced by the extension
+    of the 0° and 4° points (drag parabolic through them), which misses these samples' analysed α = 8°
+    drag at Mach 0.3 by up to 18 % (median 3.5 %): this test's second half."""
+    from reentry.mdo.xv_aero import xv_engine_depth, xv_screen
+
+    samples = xv.load_samples(DATA, {"test": "10 samples, seed 5, two engines"})
+    forces, _ = xv_screen(dict(samples.forces))
+    s = np.column_stack([samples.shapes, xv_engine_depth(samples.shapes[:, 1], samples.shapes[:, 2])])
+    for i, key in enumerate(("L/q", "D/q", "M/q")):
+        for k, mach in enumerate(samples.mach):
+            if mach > 1.1 + 1e-9:
+                continue
+            for j in range(4):
+                ok = np.isfinite(forces[key][:, k, j])
+                fitted = models.aero.surfaces[i][k][j](s[ok])
+                assert fitted == pytest.approx(
+                    forces[key][ok, k, j], rel=1e-6, abs=1e-6 * np.ptp(forces[key])
+                )
+    d = forces["D/q"][:, 0]  # Mach 0.3
+    extended = d[:, 0] + 4.0 * (d[:, 1] - d[:, 0])
+    ok = np.isfinite(d[:, 2])
+    assert np.max(np.abs(extended[ok] / d[ok, 2] - 1.0)) > 0.1
+
+
 def test_the_phase_dynamics_are_the_simulators_equations(models):
     """The XV phase's derivatives are the 3DoF equations the simulator integrates (Dynamics with
     xp=casadi), fed the surfaces' forces and the propulsion table's thrust and fuel flow."""

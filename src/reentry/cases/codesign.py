@@ -214,7 +214,7 @@ def run_codesign(
     )
     record = None
     if record_dir is not None:
-        key = repr((_surfaces_key(case.codesign), case.planet, case.atmosphere))
+        key = repr((_surfaces_key(case.codesign), xv.FIT_VERSION, case.planet, case.atmosphere))
         record = StepRecord(Path(record_dir), key)
         if not resume:
             record.clear()

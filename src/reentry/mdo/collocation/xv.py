@@ -59,6 +59,7 @@ from reentry.mdo.collocation.xv_guess import (
     parameters,
 )
 from reentry.mdo.collocation.xv_surfaces import (
+    FIT_VERSION,
     GEOMETRY_OUTPUTS,
     SAMPLE_LOWER,
     SAMPLE_MARGIN,
@@ -84,6 +85,7 @@ from reentry.trajectory.eom import STATE_NAMES, Forces
 __all__ = [
     "ENGINE_MASS_PER_AREA",
     "ENGINE_MASS_PER_ENGINE",
+    "FIT_VERSION",
     "GEOMETRY_OUTPUTS",
     "SAMPLE_LOWER",
     "SAMPLE_MARGIN",

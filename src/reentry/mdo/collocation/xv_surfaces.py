@@ -99,6 +99,15 @@ class GeometryModel:
 #: format of the surfaces file (aerodynamics and geometry), bumped when the sampled analysis changes
 #: (6: the subsonic panel method on xv_aero's one airframe layout for every vehicle)
 SURFACES_VERSION = 6
+#: version of what :func:`fit_surfaces` makes of the samples (part of a co-design's step-record key, not of
+#: the samples' key: the samples stay valid). 2: the α = 8° points up to Mach 1.1 fitted as analysed. Until
+#: then they were replaced by the extension of the 0° and 4° points (lift and moment linear in α, drag
+#: parabolic), because the union meshes' α = 8° solutions scattered (L/q −11.6 to 6.3 m² at Mach 0.3).
+#: Since the one airframe layout and the jump cut the points are sound (L/q 3.1–5.5 m² at Mach 0.3 over
+#: the study's 25 vehicles, |L₈ − 2L₄ + L₀| at most 0.09 m²), and the extension is the larger error: 5-fold
+#: held-out NMSE against the analysed α = 8° values, fitted / extended, D/q 2.5e-2 / 1.6e-1 (Mach 0.3),
+#: 8.2e-2 / 7.5e-1 (0.9); M/q 1.5e-2 / 3.2e-2 (0.3), 4.3e-2 / 7.0e-1 (1.1).
+FIT_VERSION = 2
 #: Mach numbers of the study's surfaces: 001 Table 2's eight and four more between 1.1 and 3. Through 001's
 #: eight alone the cubic spline over Mach overshoots in the 1.1-3 gap, after the transonic peak of the
 #: blend (L/q 7.4 m² at Mach 1.5 against 5.8 at 1.1 and 1.6 at 3 for Table 3's vehicle at α 4°; D/q 1.42
@@ -164,20 +173,12 @@ def fit_surfaces(samples: SurfaceSamples):
     """The aerodynamic model (:func:`reentry.mdo.surrogates.fit_xv_model`) and the
     :class:`GeometryModel` through ``samples``, in the sampling box. One shape parameter per surface
     (``anisotropic=False``): the per-input widths of the Nelder–Mead search cost ~250 times more (8.6 s a
-    surface against 0.03 s, measured), 40 minutes for the study's 151 surfaces."""
+    surface against 0.03 s, measured), 40 minutes for the study's 151 surfaces. Every sampled point is
+    fitted as analysed, α = 8° below Mach 1.1 included (see :data:`FIT_VERSION`)."""
     from reentry.mdo.xv_aero import fit_xv_model, xv_screen
 
     forces, _ = xv_screen(dict(samples.forces))  # the panel method's gross failures left out per surface
     forces = {k: np.array(v, float) for k, v in forces.items()}
-    # up to Mach 1.1 (the panel method and the blend with it) the α = 8° point is replaced by the
-    # extension of the 0° and 4° points, lift and moment linear in α and drag parabolic: on this family's
-    # union meshes the panel method's α = 8° solutions scatter far beyond its α = 4° ones (L/q at Mach 0.3
-    # of the 30 sampled vehicles: −11.6 to 6.3 m² at 8° where 4° gives 1.0 to 3.3, one sample −2.5)
-    sub = np.asarray(samples.mach) <= 1.1 + 1e-9
-    for k in ("L/q", "M/q"):
-        forces[k][:, sub, 2] = 2.0 * forces[k][:, sub, 1] - forces[k][:, sub, 0]
-    d = forces["D/q"]
-    d[:, sub, 2] = d[:, sub, 0] + 4.0 * (d[:, sub, 1] - d[:, sub, 0])
     aero = fit_xv_model(samples.shapes, forces, SAMPLE_LOWER, SAMPLE_UPPER, samples.mach, anisotropic=False)
     geometry = GeometryModel.fit(samples.shapes, samples.geometry)
     return aero, geometry
