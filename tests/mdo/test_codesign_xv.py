@@ -443,3 +443,64 @@ def test_the_tank_step_is_reached_by_continuation_on_the_share(monkeypatch, tmp_
     assert np.all(ratios <= 1.6) and ratios == pytest.approx(np.full(4, 6.0**0.25))
     assert [n for n, _, _ in log][1:4] == [f"design, tank share {v:.3g}" for v in shares[:3]]
     assert solver.starts[1:] == [1.0, 2.0, 3.0, 4.0, 5.0]  # each from the step before
+
+
+class _Refiner:
+    """Stands in for :func:`refine.refine` with the stand-in solver: records the problem and first
+    solution it was given and returns a 'refined' result (gross mass + 0.5), its passes, or a failed one."""
+
+    def __init__(self, fail=False):
+        self.calls, self.fail = [], fail
+
+    def __call__(self, problem, options, tolerance, passes, max_intervals, first):
+        from dataclasses import replace as _replace
+
+        from reentry.mdo.collocation.refine import Refinement
+
+        self.calls.append((problem[0], options, tolerance, passes, max_intervals, first))
+        p = {**first.parameters, "gross_mass": first.parameters["gross_mass"] + 0.5}
+        result = _replace(first, success=not self.fail, parameters=p)
+        steps = (((80, 80), 3e-4), ((120, 97), 2e-5))
+        return Refinement(result, {}, steps, tolerance)
+
+
+def test_the_last_step_is_refined_from_its_solution_and_recorded_with_its_passes(monkeypatch, tmp_path):
+    """``refinement``: only the last step (the study's mesh) is refined, from its own solution, with the
+    dynamics mapped (the refined mesh may pass 48 intervals); the refined result is the run's, the log
+    names each refinement solve, and a resumed run reads the refined step back without solving."""
+    study = xv.XVStudy(intervals=(80, 80), trim=False, stability=False)
+    refiner = _Refiner()
+    monkeypatch.setattr(xv_solve, "refine", refiner)
+    refining = xv_solve.Refining(1e-5, 3, 120)
+    monkeypatch.setattr(xv_solve, "solve", solver := _Solver())
+    monkeypatch.setattr(xv_solve, "xv_problem", lambda st, models, planet, start, *a, **k: (st, start))
+    record = xv_solve.StepRecord(tmp_path / "steps", "k")
+    result, log, _ = xv_solve.solve_xv(study, None, None, None, record=record, refinement=refining)
+    assert len(refiner.calls) == 1
+    st, opts, tol, passes, cap, first = refiner.calls[0]
+    assert st.intervals == (80, 80) and (tol, passes, cap) == (1e-5, 3, 120) and not opts.expand
+    assert first.parameters["gross_mass"] == len(solver.calls)  # the last step's own solution
+    assert result.parameters["gross_mass"] == len(solver.calls) + 0.5
+    assert log[-1][0] == (
+        "design, full mesh, refined: (80, 80) intervals, largest error 3.0e-04; "
+        "(120, 97) intervals, largest error 2.0e-05"
+    )
+    again, refiner2 = _Solver(), _Refiner()
+    monkeypatch.setattr(xv_solve, "solve", again)
+    monkeypatch.setattr(xv_solve, "refine", refiner2)
+    result2, log2, _ = xv_solve.solve_xv(study, None, None, None, record=record, refinement=refining)
+    assert again.calls == [] and refiner2.calls == []
+    assert result2.parameters == result.parameters and log2[-1][0] == log[-1][0]
+    # another tolerance is another step: solved and refined again, the steps before it read back
+    xv_solve.solve_xv(study, None, None, None, record=record, refinement=xv_solve.Refining(1e-6))
+    assert len(again.calls) == 1 and len(refiner2.calls) == 1
+
+
+def test_a_failed_refinement_keeps_the_unrefined_step_as_the_last_converged(monkeypatch, tmp_path):
+    study = xv.XVStudy(intervals=(80, 80), trim=False, stability=False)
+    monkeypatch.setattr(xv_solve, "refine", _Refiner(fail=True))
+    monkeypatch.setattr(xv_solve, "solve", solver := _Solver())
+    monkeypatch.setattr(xv_solve, "xv_problem", lambda st, models, planet, start, *a, **k: (st, start))
+    result, log, converged = xv_solve.solve_xv(study, None, None, None, refinement=xv_solve.Refining(1e-5))
+    assert not result.success and not log[-1][1]
+    assert converged.success and converged.parameters["gross_mass"] == len(solver.calls)

@@ -108,3 +108,29 @@ def test_brachistochrone_unexpanded_nlp_gives_the_expanded_solution():
     for name in ("x", "y", "v"):
         assert np.allclose(mapped.phase("descent").states[name], expanded.phase("descent").states[name],
                            atol=1e-7)  # fmt: skip
+
+
+def test_refinement_from_a_solution_already_found_solves_one_time_less(monkeypatch):
+    """``refine(..., first=)`` takes the solution of the problem on its own mesh as its first pass: the
+    same passes and optimum as refining from scratch, one IPOPT solve fewer."""
+    import importlib
+
+    refine_module = importlib.import_module("reentry.mdo.collocation.refine")
+    calls = []
+
+    def counted(problem, options):
+        calls.append(1)
+        return solve(problem, options)
+
+    monkeypatch.setattr(refine_module, "solve", counted)
+    opts = SolverOptions("hermite-simpson")
+    scratch = refine_module.refine(problem(6), opts, tolerance=1e-8)
+    n_scratch = len(calls)
+    first = solve(problem(6), opts)
+    calls.clear()
+    again = refine_module.refine(problem(6), opts, tolerance=1e-8, first=first)
+    assert len(calls) == n_scratch - 1 >= 1
+    assert [c for c, _ in again.passes] == [c for c, _ in scratch.passes]
+    assert again.result.phase("descent").duration == pytest.approx(
+        scratch.result.phase("descent").duration, rel=1e-10
+    )

@@ -18,7 +18,7 @@ from reentry.config import CaseFile, CaseFileError
 from reentry.mdo.collocation import CollocationResult, SolverOptions, xv
 from reentry.mdo.collocation.models import SmoothAtmosphere
 from reentry.mdo.collocation.reintegrate import Reintegration, reintegrate
-from reentry.mdo.collocation.xv_solve import StepRecord, solve_xv
+from reentry.mdo.collocation.xv_solve import Refining, StepRecord, solve_xv
 from reentry.trajectory.dynamics import SphericalRotating
 
 
@@ -218,7 +218,11 @@ def run_codesign(
         record = StepRecord(Path(record_dir), key)
         if not resume:
             record.clear()
-    result, steps, converged = solve_xv(study, models, planet, opts, record=record)
+    spec = case.codesign
+    refining = None
+    if spec.refine_tolerance is not None:
+        refining = Refining(spec.refine_tolerance, spec.refine_passes, spec.refine_max_intervals)
+    result, steps, converged = solve_xv(study, models, planet, opts, record=record, refinement=refining)
     p = dict(result.parameters)
     numeric = {k: float(v) for k, v in xv.masses(study, models, p, np)[0].items()}
     rei = _reintegrate(result, study, models, planet, atmosphere, method) if result.success else ()

@@ -139,6 +139,18 @@ class CodesignSpec(_Model):
             "their LH2 in half the hull"
         ),
     )
+    refine_tolerance: float | None = Field(
+        None,
+        gt=0.0,
+        le=1.0,
+        description="mesh refinement of the last step: intervals whose re-integration misses by more than "
+        "this (relative to each state's size over its phase) are split and the step solved again (none: "
+        "no refinement). The refined NLPs keep the mapped dynamics above 48 intervals",
+    )
+    refine_passes: int = Field(3, ge=1, le=20, description="solves of the last step's refinement, at most")
+    refine_max_intervals: int = Field(
+        120, ge=4, le=2000, description="the refinement stops before a phase would pass this many intervals"
+    )
 
     @model_validator(mode="after")
     def _check(self) -> CodesignSpec:

@@ -92,13 +92,16 @@ def refine(
     tolerance: float = 1e-6,
     max_passes: int = 6,
     max_intervals: int = 2000,
+    first: CollocationResult | None = None,
 ) -> Refinement:
     """Solve, estimate, split and solve again (from the last solution) until every interval's error is
-    within ``tolerance``, ``max_passes`` solves are spent, or a phase would pass ``max_intervals``."""
+    within ``tolerance``, ``max_passes`` solves are spent, or a phase would pass ``max_intervals``.
+    ``first``: the solution of ``problem`` on its own mesh, if already solved (it is then the first
+    pass, counted in ``max_passes``, and not solved again)."""
     opt = options or SolverOptions()
     passes = []
     while True:
-        result = solve(problem, opt)
+        result = solve(problem, opt) if first is None or passes else first
         errors = {
             ph.name: interval_errors(ph, result.phase(ph.name), dict(result.parameters), opt.method)
             for ph in problem.phases

@@ -17,6 +17,7 @@ from reentry.files import atomic_path
 from reentry.mass.hypersonic import LH2_DENSITY
 from reentry.mdo.collocation.models import guess_from_solution
 from reentry.mdo.collocation.problem import SolverOptions
+from reentry.mdo.collocation.refine import refine
 from reentry.mdo.collocation.solve import solve
 from reentry.mdo.collocation.xv import XVModels, XVStudy, geometry_values, parameters, xv_problem
 from reentry.mdo.collocation.xv_guess import START
@@ -35,6 +36,7 @@ def solve_xv(
     coarse: int | None = None,
     hold_first: bool = False,
     record: StepRecord | None = None,
+    refinement: Refining | None = None,
 ):
     """001's problem solved in steps, each from the last one's optimum (states, controls, parameters):
 
@@ -57,6 +59,10 @@ def solve_xv(
     intervals with trim and over 15 GB at 120 without (measured). The mapped form needs ~1.5 GB at 120
     intervals but each iteration costs several times more.
 
+    ``refinement``: the last step's mesh refined from its solution (:func:`.refine.refine`; its NLPs
+    mapped when they may pass :data:`EXPANDED_INTERVALS`), the log's name of the step then giving the
+    intervals and largest interval error of every solve.
+
     ``guess``: the parameters to start from (default :data:`.xv_guess.START`). ``record``: where each
     converged step's result is kept as it finishes, and read back instead of solved again when the same
     step of the same problem is asked for (a killed run resumes after its last finished step). Returns
@@ -65,18 +71,30 @@ def solve_xv(
     opts = options or SolverOptions()
     params, phases, log, result = dict(START if guess is None else guess), None, [], None
     converged, key, index, reached = None, repr(sorted(params.items())), -1, [params]
-    for name, st, held in _continued(solve_steps(study, coarse, hold_first), models, reached):
+    steps = solve_steps(study, coarse, hold_first)
+    for name, st, held in _continued(steps, models, reached):
         index += 1
         step_opts = replace(opts, expand=opts.expand and expanded(st))
-        key = _step_key(key, st, held, step_opts)
-        result = record.load(index, key) if record is not None else None
-        if result is None:
+        refining = refinement if name == steps[-1][0] else None
+        key = _step_key(key, st, held, step_opts) + (repr(refining) if refining else "")
+        loaded = record.load(index, key) if record is not None else None
+        if loaded is None:
             design_names = {q.name for q in parameters(st)}
             problem = xv_problem(st, models, planet, {k: v for k, v in params.items() if k in design_names},
                                  phases, fixed_vehicle=held)  # fmt: skip
-            result = solve(problem, step_opts)
+            result, passes = solve(problem, step_opts), ()
+            if refining is not None and result.success:
+                converged = result  # kept if a refined solve fails
+                big = refining.max_intervals > EXPANDED_INTERVALS
+                ref = refine(problem, replace(step_opts, expand=step_opts.expand and not big),
+                             refining.tolerance, refining.passes, refining.max_intervals, result)  # fmt: skip
+                result, passes = ref.result, ref.passes
             if record is not None and result.success:
-                record.save(index, key, name, result)
+                record.save(index, key, name, result, passes)
+        else:
+            result, passes = loaded
+        if passes:
+            name += ", refined: " + "; ".join(f"{n} intervals, largest error {e:.1e}" for n, e in passes)
         log.append((name, result.success, result.iterations))
         if not result.success:
             break
@@ -84,6 +102,15 @@ def solve_xv(
         params = reached[0] = dict(result.parameters)
         phases = tuple(guess_from_solution(ph) for ph in result.phases)
     return result, log, converged
+
+
+@dataclass(frozen=True)
+class Refining:
+    """The mesh refinement of :func:`solve_xv`'s last step (arguments of :func:`.refine.refine`)."""
+
+    tolerance: float
+    passes: int = 3
+    max_intervals: int = 120
 
 
 @dataclass(frozen=True)
@@ -100,7 +127,8 @@ class StepRecord:
         return Path(self.folder) / f"step_{index}.pkl"
 
     def load(self, index: int, key: str):
-        """The converged result of step ``index`` if it was recorded under ``key``, else None."""
+        """(the converged result, its refinement passes) of step ``index`` if it was recorded under
+        ``key``, else None."""
         path = self._path(index)
         if not path.is_file():
             return None
@@ -109,12 +137,15 @@ class StepRecord:
                 held = pickle.load(f)
         except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError):
             return None
-        return held["result"] if held.get("key") == self._full(key) else None
+        if held.get("key") != self._full(key):
+            return None
+        return held["result"], tuple(held.get("passes", ()))
 
-    def save(self, index: int, key: str, name: str, result) -> None:
+    def save(self, index: int, key: str, name: str, result, passes: tuple = ()) -> None:
         self.folder.mkdir(parents=True, exist_ok=True)
+        held = {"key": self._full(key), "step": name, "result": result, "passes": tuple(passes)}
         with atomic_path(self._path(index)) as tmp, tmp.open("wb") as f:
-            pickle.dump({"key": self._full(key), "step": name, "result": result}, f)
+            pickle.dump(held, f)
 
     def clear(self) -> None:
         """Forget every recorded step (a run that does not resume)."""
