@@ -41,6 +41,7 @@ from numba import njit
 from scipy.integrate import DOP853
 
 from reentry.trajectory.events import crossed, stop_values
+from reentry.trajectory.jit import INLINE
 from reentry.trajectory.kernels import (
     DRAG_TRACKING,
     L_KIND,
@@ -87,7 +88,7 @@ def tableau() -> tuple:
     return tuple(np.ascontiguousarray(np.asarray(x, float)) for x in parts)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def stage(y, d, w, fac, out):
     """dy/dt with the law's command at the state, law state frozen (the bank by its sine and cosine,
     :func:`.kernels.law_command_sc`); q S / m as ρ (V² S / 2m), one product after the density on the
@@ -311,7 +312,7 @@ def brent_root(j, a, b, fa, fb, t_old, h, y_old, F, d, fac, limits, work, w):
     return b
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def _record(k, t, y, d, w, fac, ts, ys, ctl):
     """output k: time, state and the controls flown there (the command with the frozen law state)"""
     r, lon, lat, v, gam, psi, m, h, rho, mach = air_data(y, d, fac)
@@ -532,7 +533,7 @@ def _fly_loop(t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w
         _copy(K[0], K[12])
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def _copy(dst, src):
     """dst[:] = src as a loop (a slice assignment may copy through a temporary, which needs the NRT)"""
     for i in range(dst.size):

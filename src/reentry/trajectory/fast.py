@@ -43,6 +43,7 @@ from reentry.trajectory import adaptive
 from reentry.trajectory.dynamics import Planar, SphericalRotating
 from reentry.trajectory.events import STOP_REASONS, StopConditions, crossed, crossing_weight, stop_values
 from reentry.trajectory.integrate import rk4_step_for
+from reentry.trajectory.jit import INLINE
 from reentry.trajectory.kernels import (
     CompiledLaw,
     air_data,
@@ -71,7 +72,7 @@ TABLE_STEP = 5.0
 BATCH_CHUNK = 16
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def _held_stage(t, y, args, out):
     """dy/dt with (α, σ) held, into out: the RK4 stage of the compiled path (``args`` holds sin σ, cos σ,
     found once per step)"""
@@ -86,7 +87,7 @@ _crossed = njit(cache=True, error_model="numpy")(crossed)
 _crossing_weight = njit(cache=True, error_model="numpy")(crossing_weight)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def _stops(y, d, fac, limits):
     _, _, _, v, _, _, _, h, _, mach = air_data(y, d, fac)
     return _stop_values(h, v, mach, limits[0], limits[1], limits[2], limits[3])

@@ -37,6 +37,7 @@ from numba import njit
 from numba.core import cgutils
 from numba.extending import intrinsic
 
+from reentry.trajectory.jit import INLINE
 from reentry.trajectory.lookup import (  # noqa: F401  (re-exported: tests and the compiled copies use them)
     _bilinear_cell,
     _find,
@@ -141,7 +142,7 @@ def borrowed(typingctx, arr):
 EXP_SMALL = 4e-3
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def air(h, d):
     """(ρ [kg/m³], a [m/s]) at altitude h [m]: ln ρ and a linear on the uniform table, clamped. ρ is the
     node's density times exp(x), x = frac Δln ρ, by its Taylor polynomial where |x| <= :data:`EXP_SMALL`
@@ -165,7 +166,7 @@ def air(h, d):
     return rho, d[sa] + frac * (d[sa + 1] - d[sa])
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def gravity(r, lat, mu, rad, j2):
     """compiled copy of :func:`.eom.gravity_components` (inward radial, northward)"""
     g = mu / (r * r)
@@ -176,7 +177,7 @@ def gravity(r, lat, mu, rad, j2):
     return g * (1.0 - 1.5 * k * (3.0 * s * s - 1.0)), -3.0 * g * k * s * math.cos(lat)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def gravity_at(r, sl, cl, mu, rad, j2):
     """:func:`gravity` with sin λ, cos λ given (the same numbers)"""
     g = mu / (r * r)
@@ -186,13 +187,13 @@ def gravity_at(r, sl, cl, mu, rad, j2):
     return g * (1.0 - 1.5 * k * (3.0 * sl * sl - 1.0)), -3.0 * g * k * sl * cl
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def state_trig(gam, psi, lat):
     """(sin γ, cos γ, sin ψ, cos ψ, sin φ, cos φ) of a state, computed once for the law and the equations"""
     return math.sin(gam), math.cos(gam), math.sin(psi), math.cos(psi), math.sin(lat), math.cos(lat)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def _spherical_eom_at(y, trig, lift, drag, side, axial, normal, mdot, bank, g_r, g_n, omega, out):
     """the spherical equations of :func:`.eom.spherical_derivatives` with the state's sines and cosines
     given (``trig``, :func:`state_trig`) and the thrust by its components along the velocity
@@ -201,7 +202,7 @@ def _spherical_eom_at(y, trig, lift, drag, side, axial, normal, mdot, bank, g_r,
     _spherical_eom_sc(y, trig, lift, drag, side, axial, normal, mdot, sb, cb, g_r, g_n, omega, out)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def _spherical_eom_sc(y, trig, lift, drag, side, axial, normal, mdot, sb, cb, g_r, g_n, omega, out):
     """:func:`_spherical_eom_at` with the bank angle's sine and cosine given"""
     r, v = y[0], y[3]
@@ -223,7 +224,7 @@ def _spherical_eom_sc(y, trig, lift, drag, side, axial, normal, mdot, sb, cb, g_
     out[6] = -mdot
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def unpowered_eom_sc(y, lift, drag, side, alpha, sb, cb, g_r, g_n, omega, trig, out):
     """:func:`spherical_eom` without thrust or mass flow, the state's sines and cosines (:func:`state_trig`)
     and the bank angle's given: the same numbers without sin α, cos α (the thrust terms are zeros there,
@@ -232,7 +233,7 @@ def unpowered_eom_sc(y, lift, drag, side, alpha, sb, cb, g_r, g_n, omega, trig, 
     _spherical_eom_sc(y, trig, lift, drag, side, zero, zero, 0.0, sb, cb, g_r, g_n, omega, out)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def spherical_eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omega, out):
     """compiled copy of :func:`.eom.spherical_derivatives` (checked against it by a test), into out"""
     trig = state_trig(y[4], y[5], y[2])
@@ -240,7 +241,7 @@ def spherical_eom(y, lift, drag, side, thrust, mdot, alpha, bank, g_r, g_n, omeg
     _spherical_eom_at(y, trig, lift, drag, side, axial, normal, mdot, bank, g_r, g_n, omega, out)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def planar_eom(y, lift, drag, mu, radius, out):
     """compiled copy of :func:`.eom.planar_derivatives` (unpowered), into out"""
     h, v, gam = y[1], y[2], y[3]
@@ -254,7 +255,7 @@ def planar_eom(y, lift, drag, mu, radius, out):
     out[4] = 0.0
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def air_data(y, d, fac):
     """(r, λ, φ, V, γ, ψ, m, h) of a state vector (the spherical view of :mod:`.dynamics`) and the
     (dispersed) density and Mach there"""
@@ -267,7 +268,7 @@ def air_data(y, d, fac):
     return r, lon, lat, v, gam, psi, m, h, rho * fac[0], v / a
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def derivative_held(y, r, lat, v, m, rho, mach, alpha, sb, cb, d, w, fac, out):
     """:func:`derivative_sc` with the state's :func:`state_trig` computed here (an RK4 stage, the bank
     held by its sine and cosine)"""
@@ -275,7 +276,7 @@ def derivative_held(y, r, lat, v, m, rho, mach, alpha, sb, cb, d, w, fac, out):
     return derivative_sc(y, r, v, m, rho, mach, alpha, sb, cb, d, w, fac, trig, out)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def derivative_sc(y, r, v, m, rho, mach, alpha, sb, cb, d, w, fac, trig, out):
     """dy/dt of (α, σ) held at a state of known air data, the state's :func:`state_trig` and the bank's
     sine and cosine given, into out; returns the (lift, drag, side) specific forces [m/s²]
@@ -285,7 +286,7 @@ def derivative_sc(y, r, v, m, rho, mach, alpha, sb, cb, d, w, fac, trig, out):
     return derivative_q(y, r, v, qs_m, mach, alpha, sb, cb, d, w, fac, trig, out)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def derivative_q(y, r, v, qs_m, mach, alpha, sb, cb, d, w, fac, trig, out):
     """:func:`derivative_sc` with q S / m given"""
     if d[SAME_AERO] != 0.0 and mach == w[W_MACH] and alpha == w[W_ALPHA]:
@@ -304,7 +305,7 @@ def derivative_q(y, r, v, qs_m, mach, alpha, sb, cb, d, w, fac, trig, out):
     return lift, drag, side
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def _time_to_node(x, rate, acc, d, o, n, w, k, lead):
     """time [s] for x, moving at ``rate`` with acceleration ``acc``, to reach the first node of the axis
     d[o:o+n] ahead of where it is after ``lead`` [s] (inf when none is ahead; the root of the quadratic,
@@ -345,7 +346,7 @@ def _time_to_node(x, rate, acc, d, o, n, w, k, lead):
     return _reach_time(d[o + j] - x, rate, acc)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def _reach_time(gap, rate, acc):
     """time [s] to cover ``gap`` at ``rate`` with acceleration ``acc`` (same sign as the rate): the root
     of gap = rate τ + acc τ²/2 nearer zero, in the form without cancellation; gap / rate where none"""
@@ -443,7 +444,7 @@ def node_time_near(t, y, f, d, fac, w, lead):
     return tau
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach):
     """(α, σ) of the law at a flight state, its law state w[0:3] frozen; the new law state goes into
     w[3:6]. Compiled copy of the laws' ``command`` (Schedule, ConstantAttitude, DragTracking with
@@ -452,7 +453,7 @@ def law_command(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach):
     return law_command_at(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def _scheduled(d, w, v, h, mach):
     """(the law's offset in ``d``, the schedule's α and σ at the state): the start of every law's
     command; the law state w[0:3] copied to w[3:6], where the command writes its new one"""
@@ -465,7 +466,7 @@ def _scheduled(d, w, v, h, mach):
     return o, alpha0, bank0
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def law_command_at(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig):
     """:func:`law_command` with the state's :func:`state_trig` given (the same numbers)"""
     o, alpha0, bank0 = _scheduled(d, w, v, h, mach)
@@ -475,7 +476,7 @@ def law_command_at(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig):
     return alpha, (math.acos(ratio) if on else 0.0) * sign
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def law_command_sc(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig):
     """(α, sin σ, cos σ) of :func:`law_command_at`: for drag tracking, whose bank is ± arccos of the
     commanded ratio ρ, cos σ = ρ and sin σ = ± √((1 − ρ)(1 + ρ)) without the arc cosine and its sine
@@ -489,7 +490,7 @@ def law_command_sc(d, w, r, lon, lat, v, gam, psi, m, h, rho, mach, trig):
     return alpha, sign * 0.0, 1.0
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def _drag_tracking(d, o, w, r, lon, lat, v, gam, psi, m, rho, mach, alpha0, trig):
     """003 §6(c) drag tracking (reentry.guidance.DragTracking.command), α_ref = alpha0: (α, the ratio
     ρ = (L/D)_v,cmd / (L/D) clipped to [−1, 1], whether the bank is flown (tracking and within the

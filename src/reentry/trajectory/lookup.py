@@ -7,8 +7,10 @@ from __future__ import annotations
 
 from numba import njit
 
+from reentry.trajectory.jit import INLINE
 
-@njit(cache=True, inline="always", error_model="numpy")
+
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def _find(x, d, o, n):
     """i with d[o+i] <= x < d[o+i+1] (0 <= i <= n-2), x within the axis"""
     lo, hi = 0, n
@@ -21,7 +23,7 @@ def _find(x, d, o, n):
     return min(max(lo - 1, 0), n - 2)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def _find_near(x, d, o, n, w, k):
     """:func:`_find`'s interval, walked from the one stored in w[k] (updated): the same i for any x
     within the axis"""
@@ -34,7 +36,7 @@ def _find_near(x, d, o, n, w, k):
     return i
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def interp_near(x, d, ox, oy, n, w, k, oz):
     """:func:`interp1` of the values at d[oy:oy+n] and at d[oz:oz+n] on one axis, one hinted search
     (:func:`_find_near`)"""
@@ -50,7 +52,7 @@ def interp_near(x, d, ox, oy, n, w, k, oz):
     )
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def bilinear_near(x, y, d, o, nx, ny, w, kx, ky):
     """:func:`bilinear2` with the hinted searches of :func:`_find_near`"""
     oy = o + nx
@@ -60,7 +62,7 @@ def bilinear_near(x, y, d, o, nx, ny, w, kx, ky):
     return _bilinear_cell(x, y, d, o, nx, ny, i, j)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def interp1(x, d, ox, oy, n):
     """np.interp of the axis d[ox:ox+n] and values d[oy:oy+n]: piecewise linear, held beyond the ends"""
     if x <= d[ox]:
@@ -71,7 +73,7 @@ def interp1(x, d, ox, oy, n):
     return d[oy + i] + (x - d[ox + i]) * ((d[oy + i + 1] - d[oy + i]) / (d[ox + i + 1] - d[ox + i]))
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def bilinear2(x, y, d, o, nx, ny):
     """C_L, C_D tables (nx, ny) at d[o + 2nx... ] on the axes d[o:o+nx], d[o+nx:o+nx+ny], bilinear,
     clamped at the edges"""
@@ -82,7 +84,7 @@ def bilinear2(x, y, d, o, nx, ny):
     return _bilinear_cell(x, y, d, o, nx, ny, i, j)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@njit(cache=True, inline=INLINE, error_model="numpy")
 def _bilinear_cell(x, y, d, o, nx, ny, i, j):
     """the two tables of :func:`bilinear2` interpolated in cell (i, j), (x, y) already clamped"""
     oy = o + nx
