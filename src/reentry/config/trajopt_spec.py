@@ -9,7 +9,22 @@ from pydantic import Field, model_validator
 from reentry.config.base import _Model
 
 
-class TrajoptSpec(_Model):
+class _Refined(_Model):
+    """The mesh refinement of a collocation's last solve (:func:`reentry.mdo.collocation.refine.refine`;
+    in a ``[codesign]`` the last step's, its NLPs with the mapped dynamics above 48 intervals)."""
+
+    refine_tolerance: float | None = Field(
+        None,
+        gt=0.0,
+        le=1.0,
+        description="mesh refinement of the last solve: intervals whose re-integration misses by more than "
+        "this (relative to each state's magnitude) are split and the problem solved again (none: no "
+        "refinement)",
+    )
+    refine_passes: int = Field(4, ge=1, le=20, description="solves of the mesh refinement, at most")
+
+
+class TrajoptSpec(_Refined):
     """``[trajopt]``: trajectory optimization of the case's entry by direct collocation
     (``reentry trajopt``): α(t), σ(t) as controls from the case's flight as the initial guess; limits
     default to the case's ``[thermal]`` (stagnation temperature, load factor); the stagnation limit as
@@ -52,15 +67,6 @@ class TrajoptSpec(_Model):
     continuation_intervals: int | None = Field(
         None, ge=2, le=10_000, description="mesh intervals of the relaxed solves (default: half of intervals)"
     )
-    refine_tolerance: float | None = Field(
-        None,
-        gt=0.0,
-        le=1.0,
-        description="mesh refinement of the last solve: intervals whose re-integration misses by more than "
-        "this (relative to each state's magnitude) are split and the problem solved again (none: no "
-        "refinement)",
-    )
-    refine_passes: int = Field(4, ge=1, le=20, description="solves of the mesh refinement, at most")
     continuation: list[Annotated[float, Field(gt=0.0, le=10.0)]] = Field(
         [1.3, 1.1, 1.0],
         min_length=1,
@@ -70,7 +76,7 @@ class TrajoptSpec(_Model):
     )
 
 
-class CodesignSpec(_Model):
+class CodesignSpec(_Refined):
     """``[codesign]``: seed 001's simultaneous design of the hypersonic experimental vehicle and its
     two-phase flight (take-off and acceleration to Mach ``final_mach``, return to the take-off point) for
     minimum gross mass, by direct collocation (``reentry trajopt``; :mod:`reentry.mdo.collocation.xv`).
@@ -139,15 +145,6 @@ class CodesignSpec(_Model):
             "their LH2 in half the hull"
         ),
     )
-    refine_tolerance: float | None = Field(
-        None,
-        gt=0.0,
-        le=1.0,
-        description="mesh refinement of the last step: intervals whose re-integration misses by more than "
-        "this (relative to each state's size over its phase) are split and the step solved again (none: "
-        "no refinement). The refined NLPs keep the mapped dynamics above 48 intervals",
-    )
-    refine_passes: int = Field(3, ge=1, le=20, description="solves of the last step's refinement, at most")
     refine_max_intervals: int = Field(
         120, ge=4, le=2000, description="the refinement stops before a phase would pass this many intervals"
     )
