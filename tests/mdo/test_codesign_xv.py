@@ -504,3 +504,26 @@ def test_a_failed_refinement_keeps_the_unrefined_step_as_the_last_converged(monk
     result, log, converged = xv_solve.solve_xv(study, None, None, None, refinement=xv_solve.Refining(1e-5))
     assert not result.success and not log[-1][1]
     assert converged.success and converged.parameters["gross_mass"] == len(solver.calls)
+
+
+def test_the_reintegrated_engines_are_the_nlps_to_1e_4():
+    """The re-integration flies the NLP's propulsion B-splines as a bilinear table (the simulator's
+    Propulsion): at the default 0.01 Mach x 50 m grid within 1e-4 of the NLP's thrust and 1e-5 of its
+    I_sp over the flight envelope. The former 0.05 x 250 m grid was 8.8e-4 off in thrust, and the powered
+    acceleration of 001's refined design step re-integrated 0.75 % of its path off with it (0.068 % with
+    this grid; cases/codesign.reintegration_engines)."""
+    from types import SimpleNamespace
+
+    from reentry.cases.codesign import reintegration_engines
+    from reentry.mdo.collocation.propulsion import SmoothPropulsion
+    from reentry.trajectory.propulsion import precooled_turbojet
+
+    models = SimpleNamespace(propulsion=SmoothPropulsion.of(precooled_turbojet()))
+    rng = np.random.default_rng(0)
+    mach, alt = rng.uniform(0.3, 5.0, 2000), rng.uniform(0.0, 30e3, 2000)
+    fa, isp = models.propulsion.numpy(mach, alt)
+    thrust, isp_table = reintegration_engines(models, 0.4)(mach, alt)
+    assert np.max(np.abs(thrust / (0.4 * fa) - 1.0)) < 1e-4
+    assert np.max(np.abs(isp_table / isp - 1.0)) < 1e-5
+    coarse, _ = reintegration_engines(models, 0.4, grid=(121, 161))(mach, alt)
+    assert np.max(np.abs(coarse / (0.4 * fa) - 1.0)) > 5e-4

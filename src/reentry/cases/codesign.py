@@ -150,12 +150,26 @@ def mesh_masses(study: xv.XVStudy, parameters: dict) -> dict:
     return {c.item.name: float(c.item.mass) for c in rows}
 
 
+def reintegration_engines(models: xv.XVModels, intake_area: float, grid=(601, 801)):
+    """The NLP's propulsion (B-splines of thrust per intake area and I_sp) as the simulator's table over
+    Mach 0-6 and 0-40 km, on a grid fine enough that its bilinear interpolation is not the
+    re-integration's miss: on 001's refined design step (77/103 intervals) a 0.05 Mach x 250 m grid
+    re-integrated the acceleration 2.95 km (0.75 % of its path) off, this 0.01 x 50 m grid 266 m
+    (0.068 %); the return was unchanged."""
+    from reentry.trajectory.vehicle import Propulsion
+
+    mach = np.linspace(0.0, 6.0, grid[0])
+    alt = np.linspace(0.0, 40_000.0, grid[1])
+    mm, hh = np.meshgrid(mach, alt, indexing="ij")
+    fa, isp = models.propulsion.numpy(mm, hh)
+    return Propulsion(mach, alt, fa * intake_area, isp)
+
+
 def _reintegrate(result, study, models, planet, atmosphere, method) -> tuple[Reintegration, ...]:
     """Both phases flown by the simulator (DOP853) with the optimal α, bank, throttle and elevon as the
     transcription ``method`` represents them, the aerodynamics and propulsion of the optimum's vehicle
     (the NLP's surfaces, as numbers)."""
     from reentry.trajectory import VehicleModel
-    from reentry.trajectory.vehicle import Propulsion
 
     p = dict(result.parameters)
     geom = xv.geometry_of(p)
@@ -165,11 +179,7 @@ def _reintegrate(result, study, models, planet, atmosphere, method) -> tuple[Rei
         lq, dq, _ = models.aero.forces(geom, np.asarray(mach, float), np.asarray(alpha, float), elevon, np)
         return lq, dq, np.zeros_like(np.asarray(lq, float))
 
-    mach = np.linspace(0.0, 6.0, 121)
-    alt = np.linspace(0.0, 40_000.0, 161)
-    mm, hh = np.meshgrid(mach, alt, indexing="ij")
-    fa, isp = models.propulsion.numpy(mm, hh)
-    engines = Propulsion(mach, alt, fa * p["intake_area"], isp)
+    engines = reintegration_engines(models, p["intake_area"])
     out = []
     dyn = SphericalRotating.of(planet, "point_mass", rotation=True)
     for ph in result.phases:
