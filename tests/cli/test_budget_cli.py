@@ -7,7 +7,6 @@ from __future__ import annotations
 import json
 import math
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -78,11 +77,12 @@ def test_implausible_vehicle_values_are_refused_by_check(tmp_path, capsys, edit,
 def test_implausible_steps_and_grid_ranges_are_refused_at_once(tmp_path, capsys, table, key):
     path = tmp_path / "c.toml"
     path.write_text(table + "\n")
-    start = time.perf_counter()
     assert main(["check", str(path)]) == 2
-    assert time.perf_counter() - start < 5.0
     line = _one_error(capsys)
     assert f"{key}" in line and len(line) < 400
+    # "at once", checked by what refused it, not by a wall time: a declared bound of the schema, or the
+    # axis's size estimate (RangeSpec.values refuses before it builds a value), so no axis was built
+    assert "Input should be" in line or "values, more than the 1,000,000 an axis may hold" in line
 
 
 # item 3: work and memory estimates, --force
