@@ -109,7 +109,7 @@ class Refining:
     """The mesh refinement of :func:`solve_xv`'s last step (arguments of :func:`.refine.refine`)."""
 
     tolerance: float
-    passes: int = 3
+    passes: int = 4
     max_intervals: int = 120
 
 
