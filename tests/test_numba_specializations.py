@@ -23,6 +23,16 @@ def _read_only(a):
     return a
 
 
+def _at_most_one_writable(*kernels_):
+    """Each kernel compiled for one signature at most, with no read-only array in it. A kernel called only
+    from another compiled one has none when its caller was loaded from the numba cache (a second run of
+    the suite): its caller's machine code holds it."""
+    for kernel in kernels_:
+        assert len(kernel.signatures) <= 1, (kernel, kernel.signatures)
+        for sig in kernel.signatures:
+            assert not any(arg.readonly for arg in sig if hasattr(arg, "readonly")), (kernel, sig)
+
+
 def test_panel_kernels_compile_one_signature_for_read_only_mesh_arrays():
     mesh = sphere(1.0, 8)
     assert not mesh.normals.flags.writeable  # the mesh's arrays are read-only: the case guarded here
@@ -37,9 +47,11 @@ def test_panel_kernels_compile_one_signature_for_read_only_mesh_arrays():
     )
     assert np.array_equal(d_ro, d_rw) and np.array_equal(s_ro, s_rw)
     assert np.abs(a[0] - d_ro).max() < 1e-14 * np.abs(d_ro).max()
-    for kernel in (kernels._influence_kernel, kernels._panel_integrals, kernels._reduced_influence_kernel):
+    for kernel in (kernels._influence_kernel, kernels._reduced_influence_kernel):
         assert len(kernel.signatures) == 1, (kernel, kernel.signatures)
-        assert not any(arg.readonly for arg in kernel.signatures[0] if hasattr(arg, "readonly"))
+    _at_most_one_writable(
+        kernels._influence_kernel, kernels._panel_integrals, kernels._reduced_influence_kernel
+    )
 
 
 def _trajectory(n=4):
@@ -79,5 +91,5 @@ def test_conduction_march_compiles_one_signature_for_broadcast_and_read_only_inp
     assert np.array_equal(runs[0].surface_temperature, runs[1].surface_temperature)
     assert np.array_equal(runs[2].surface_temperature, runs[3].surface_temperature)
     assert not np.array_equal(runs[0].surface_temperature, runs[2].surface_temperature)
-    for kernel in (conduction._march, conduction._march_block):
-        assert len(kernel.signatures) == 1, (kernel, kernel.signatures)
+    assert len(conduction._march.signatures) == 1, conduction._march.signatures
+    _at_most_one_writable(conduction._march, conduction._march_block)
