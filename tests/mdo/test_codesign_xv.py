@@ -101,22 +101,6 @@ def _numeric(ode, x, u, p):
     return np.asarray(d).ravel(), dict(zip(out, np.asarray(o).ravel(), strict=True))
 
 
-@pytest.fixture(scope="module")
-def models():
-    """The study's models on 10 sampled vehicles (tests/mdo/data/xv_surface_samples.json, written by
-    xv.sample_surfaces on the family's default mesh: Latin hypercube seed 5 in the sampling box)."""
-    from reentry.atmosphere import US76_ATMOSPHERE
-    from reentry.mdo.collocation.models import SmoothAtmosphere
-    from reentry.mdo.collocation.propulsion import SmoothPropulsion
-    from reentry.trajectory.propulsion import precooled_turbojet
-
-    samples = xv.load_samples(DATA, {"test": "10 samples, seed 5, two engines"})
-    assert samples is not None
-    aero, geometry = xv.fit_surfaces(samples)
-    air = SmoothAtmosphere.of(US76_ATMOSPHERE, (-2000.0, 60_000.0))
-    return xv.XVModels(aero, geometry, SmoothPropulsion.of(precooled_turbojet()), air)
-
-
 def test_the_fit_keeps_every_analysed_point_the_subsonic_alpha_8_included(models):
     """fit_surfaces (FIT_VERSION 2) interpolates each sampled vehicle's analysed forces at every Mach and
     (α, δ_e) point, α = 8° below Mach 1.1 included. Until version 2 those were replaced by the extension

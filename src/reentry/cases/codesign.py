@@ -38,6 +38,10 @@ class CodesignRun:
     """the last step that converged, when a later one did not (its design and flight, re-integrated in
     ``converged_reintegration``); None when the whole sequence converged or its first step failed"""
     converged_reintegration: tuple[Reintegration, ...] = ()
+    trim: dict | None = None
+    """:func:`reentry.mdo.collocation.xv_trim.trim_summary` of the flight reported (the optimum, or the
+    last converged step's when a later one failed), with ``flight`` naming it; None when the study asks
+    for neither trim nor stability or no step converged"""
 
 
 def study_of(case: CaseFile) -> xv.XVStudy:
@@ -236,9 +240,20 @@ def run_codesign(
     p = dict(result.parameters)
     numeric = {k: float(v) for k, v in xv.masses(study, models, p, np)[0].items()}
     rei = _reintegrate(result, study, models, planet, atmosphere, method) if result.success else ()
+    trim = _trim(study, models, result if result.success else converged, steps)
     if result.success or converged is None:
         converged, earlier = None, ()
     else:
         earlier = _reintegrate(converged, study, models, planet, atmosphere, method)
     return CodesignRun(result, study, xv.geometry_of(p), numeric, mesh_masses(study, p), rei, tuple(steps),
-                       converged, earlier)  # fmt: skip
+                       converged, earlier, trim)  # fmt: skip
+
+
+def _trim(study: xv.XVStudy, models: xv.XVModels, flown, steps) -> dict | None:
+    """Whether trim and stability can hold along ``flown`` (the optimum or the last converged step)."""
+    if flown is None or not (study.trim or study.stability):
+        return None
+    from reentry.mdo.collocation.xv_trim import trim_check, trim_summary
+
+    name = next(n for n, ok, _ in reversed(steps) if ok)
+    return {"flight": name, **trim_summary(trim_check(flown, study, models), study)}

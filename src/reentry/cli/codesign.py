@@ -50,6 +50,8 @@ def summary(run) -> dict:
                 for ph, r in zip(c.phases, run.converged_reintegration, strict=False)
             ],
         }  # fmt: skip
+    if run.trim is not None:
+        s["trim"] = run.trim
     s["reintegration"] = [
         {
             "phase": ph.name,
@@ -136,6 +138,10 @@ def codesign(case, args: argparse.Namespace) -> int:
             for r in c["reintegration"]:
                 print(f"    re-integration {r['phase']}: {r['position_defect_m']:.4g} m off, "
                       f"{100 * r['relative_defect']:.3g} % of the path")  # fmt: skip
+        if run.trim is not None:
+            print(f"  trim and stability along the flight of step '{run.trim['flight']}':")
+            for line in run.trim["lines"]:
+                print(f"    {line}")
     for r in s["reintegration"]:
         if not r["within_tolerance"]:
             pct = 100 * r["relative_defect"]

@@ -150,6 +150,10 @@ def _html(path: Path, title: str, summary: dict, plots) -> Path:
     if summary.get("violations"):
         worst = [(v["name"], f"{v['amount']:.3g}") for v in summary["violations"]]
         parts += ["<h2>Worst constraint violations</h2>", table(worst)]
+    if summary.get("trim"):  # the co-design's trim and stability check of the flight reported
+        t = summary["trim"]
+        rows = [(d["phase"], line) for d, line in zip(t["phases"], t["lines"], strict=True)]
+        parts += [f"<h2>Trim and stability along step {html.escape(t['flight'])}</h2>", table(rows)]
     for ph, info in summary.get("phases", {}).items():
         rows = [("duration_s", info["duration_s"]), *info["final_states"].items()]
         parts += [f"<h2>Phase {html.escape(ph)}</h2>", table(rows)]

@@ -306,6 +306,22 @@ def masses(study: XVStudy, models: XVModels, p: Mapping, xp=ca) -> tuple[dict, d
     return m, x
 
 
+def centre_of_gravity(study: XVStudy, models: XVModels, p: Mapping, mass, xp=ca):
+    """x of the c.g. [m] with ``mass`` [kg] on board: the dry components at their centroids
+    (:func:`masses`), the propellant left at the tank's."""
+    m, xs = masses(study, models, p, xp)
+    dry_mass = p["gross_mass"] - p["propellant_mass"]
+    dry_moment = sum(m[n] * xs[n] for n in m if n != "propellant")
+    return (dry_moment + (mass - dry_mass) * xs["propellant"]) / mass
+
+
+def pitching_moment(lq, dq, mq, alpha, x_cg, length, xp=ca):
+    """The pitching moment about the c.g. ``x_cg`` [m] as M/(q l_f³) (nose up positive) from the
+    surfaces' L/q, D/q [m²] and M/q [m³] about the family's moment point, 0.6 l_f."""
+    normal = lq * xp.cos(alpha) + dq * xp.sin(alpha)
+    return (mq + (x_cg - 0.6 * length) * normal) / length**3
+
+
 def takeoff(study: XVStudy, models: XVModels, p: Mapping, xp=ca) -> dict:
     """Lift-off speed [m/s], ground-roll length [m] and the thrust at the start of the roll [N]
     (module docstring)."""
@@ -343,15 +359,7 @@ def xv_ode(study: XVStudy, models: XVModels, dynamics: SphericalRotating):
         mdot = thrust / (9.80665 * models.propulsion.specific_impulse(mach, h))
         forces = Forces(q * lq / mass, q * dq / mass, 0.0 * v, thrust / mass, mdot)
         deriv = dynamics.derivatives(y, forces, alpha, bank, ca)
-        # c.g. with the propellant left: dry components at their centroids, the propellant at the tank's
-        m, xs = masses(study, models, p)
-        dry_mass = p["gross_mass"] - p["propellant_mass"]
-        dry_moment = sum(m[n] * xs[n] for n in m if n != "propellant")
-        x_cg = (dry_moment + (mass - dry_mass) * xs["propellant"]) / mass
-        x_ref = 0.6 * p["length"]  # the family's moment reference
-        lf3 = p["length"] ** 3
-        normal = lq * ca.cos(alpha) + dq * ca.sin(alpha)
-        moment = (mq + (x_cg - x_ref) * normal) / lf3
+        moment = pitching_moment(lq, dq, mq, alpha, centre_of_gravity(study, models, p, mass), p["length"])
         out = {
             "altitude": h,
             "mach": mach,
