@@ -34,6 +34,9 @@ VEH = VehicleModel(7000.0, 20.0, AERO)
 INIT = EntryState(120e3, 7500.0, math.radians(-1.5), math.radians(51.6), 0.1, 0.2)
 STOP = StopConditions(mach_min=6.0, time_max=1500.0)
 STEP = 1.0
+#: the step of the identity checks on the reference (Python) path: the same in the two runs compared, so
+#: any step checks the identity; 2 s flies the ~1,200 s entry in 600 RK4 steps (0.5 s took 7.4 s a test)
+REFERENCE_STEP = 2.0
 
 
 def _drag_tracking():
@@ -64,9 +67,10 @@ def _rel(a, b):
 @pytest.mark.parametrize("name", list(LAWS))
 def test_monte_carlo_without_dispersions_is_the_simulation(name):
     law = LAWS[name]
-    opt = SimulationOptions(method="RK4", step=STEP, output_step=STEP, gravity="j2")
+    step = REFERENCE_STEP
+    opt = SimulationOptions(method="RK4", step=step, output_step=step, gravity="j2")
     tr = simulate(VEH, INIT, law, stop=STOP, options=opt, compiled=False)
-    mc = monte_carlo(VEH, INIT, law, 3, Dispersions(), stop=STOP, step=STEP, gravity="j2", compiled=False)
+    mc = monte_carlo(VEH, INIT, law, 3, Dispersions(), stop=STOP, step=step, gravity="j2", compiled=False)
     assert mc.stop_reason == [tr.stop_reason] * 3
     for got, ref in (
         (mc.downrange, tr.downrange[-1]),
@@ -84,9 +88,9 @@ def test_monte_carlo_without_dispersions_is_the_simulation(name):
 
 def test_batch_of_one_is_the_single_simulation():
     law = LAWS["drag_tracking"]
-    opt = SimulationOptions(method="RK4", step=0.5, output_step=0.5)
+    opt = SimulationOptions(method="RK4", step=REFERENCE_STEP, output_step=REFERENCE_STEP)
     tr = simulate(VEH, INIT, law, stop=STOP, options=opt, compiled=False)
-    one = monte_carlo(VEH, INIT, law, 1, Dispersions(), stop=STOP, step=0.5, compiled=False)
+    one = monte_carlo(VEH, INIT, law, 1, Dispersions(), stop=STOP, step=REFERENCE_STEP, compiled=False)
     assert one.stop_reason == [tr.stop_reason]
     assert _rel(one.downrange, [tr.downrange[-1]]) < 1e-9
     assert _rel(one.peak_load_factor, [tr.load_factor[:-1].max()]) < 1e-9
@@ -106,7 +110,7 @@ def test_reflying_the_recorded_controls_reproduces_the_trajectory():
     """The bank and α in the result are the ones the integrator held over each step: a law that only
     replays them by time flies the same trajectory (to round-off)."""
     law = LAWS["drag_tracking"]
-    opt = SimulationOptions(method="RK4", step=STEP, output_step=STEP)
+    opt = SimulationOptions(method="RK4", step=REFERENCE_STEP, output_step=REFERENCE_STEP)
     tr = simulate(VEH, INIT, law, stop=STOP, options=opt, compiled=False)
 
     def replay(s):

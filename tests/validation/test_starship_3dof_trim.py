@@ -14,7 +14,7 @@ Published values (002 text; Figs. 7-8 read where the text quotes them):
 | Fig. 8 (Mach 15), α 90°, CoM 30 m, front −90 → rear | −41° | −39.0° |
 | Fig. 8, same, front 0 → rear | −27° | −24.8° |
 | §6.1, α 90°, front −45 → rear (CoM 30 m) | −36° | −34.3° |
-| §6.1, α 50°, front −75 → rear (CoM 30 m) | −8° | −7.6° |
+| §6.1, α 50°, front −75 → rear (CoM 30 m) | −8° | −7.75° |
 
 The family's ``nose_fullness`` default (0.8, between the tangent ogive and the half ellipse) was chosen
 from the two Fig. 6 rows only; every other row is an independent check at ± 2° (± 3° for Fig. 8, read
@@ -30,7 +30,7 @@ CoM 30 m ≈ 50°, front 0 / rear −60 at CoM 27 m ≈ 90°), asks more than 00
   rear −8 (Fig. 8's α-50 curve, middle of its front-fin range). Front −90 exposes the front fins less
   (less nose-up) and rear 0 exposes the rear fins more (more nose-down), so at a stable trim the
   lowest α of front −90 / rear 0 is below 50°, whatever the aerodynamic model: ours 50.1° for
-  −75 / −8 (the §6.1 row, −7.7° vs −8°) and 47.1° for −90 / rear 0. What 002 states is the
+  −75 / −8 (the §6.1 row, −7.75° vs −8°) and 47.1° for −90 / rear 0. What 002 states is the
   inequality "ensured": ≤ 50° at CoM 30 m (asserted), and the CoM where that trim reaches 50°,
   30.21 m against "30 m" (asserted to ± 0.25 m, half the rounding of a CoM quoted in whole metres).
 * CoM 27 m, front 0 / rear −60 "≈ 90°": near 90° the centre of pressure moves only 0.035 m per degree
@@ -67,6 +67,7 @@ from functools import lru_cache
 
 import numpy as np
 import pytest
+from scipy.optimize import brentq
 
 from reentry.aero import FlightConditions, PressureModel, SurfaceMethods, inclination_coefficients
 from reentry.aero.trim import cm_about, equilibria
@@ -75,7 +76,7 @@ from reentry.geometry import Reference, build_family
 MODEL = PressureModel(SurfaceMethods("modified_newtonian", "zero"), base_tags=())
 REF = Reference(64.0, 9.0, (25.0, 0.0, 0.0), 9.0)  # 002 Table 1
 ALPHA = np.radians(np.arange(0.0, 181.0, 1.0))
-REAR = np.arange(-60.0, 0.1, 2.0)  # fins-up rear settings searched for Fig. 8 / §6.1 trims [deg]
+REAR = np.arange(-60.0, 0.1, 10.0)  # fins-up rear settings bracketing the Fig. 8 / §6.1 trims [deg]
 
 
 @lru_cache(maxsize=8)
@@ -97,10 +98,17 @@ def _stable(front: float, rear: float, mach: float, x_cg: float) -> list[float]:
 
 
 def _rear_trim(front: float, alpha_deg: float, x_cg: float = 30.0, mach: float = 15.0) -> float:
-    """The fins-up rear setting [deg] that trims at α (002 Fig. 8)."""
-    cm = np.array([_cm(front, r, mach, np.radians([alpha_deg]), x_cg)[0] for r in REAR])
-    (root,) = equilibria(REAR, cm)
-    return root.alpha
+    """The fins-up rear setting [deg] that trims at α (002 Fig. 8): the one sign change of C_m over
+    ``REAR``, then the root to 0.01° (a mesh per setting, ~0.1 s each: 13 settings where the 2° grid
+    and its linear interpolation took 31)."""
+
+    def cm(rear: float) -> float:
+        return float(_cm(front, float(rear), mach, np.radians([alpha_deg]), x_cg)[0])
+
+    values = np.array([cm(r) for r in REAR])
+    (bracket,) = equilibria(REAR, values)  # exactly one trim in the fins-up range
+    i = int(np.searchsorted(REAR, bracket.alpha))
+    return brentq(cm, REAR[i - 1], REAR[i], xtol=0.01)
 
 
 @pytest.fixture(scope="module")
