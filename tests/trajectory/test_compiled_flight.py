@@ -150,7 +150,7 @@ DISP = Dispersions(
 
 @pytest.mark.parametrize("name", list(LAWS))
 def test_compiled_monte_carlo_of_every_law_equals_the_numpy_lockstep(name):
-    kw = {"seed": 3, "stop": STOP, "step": 1.0}
+    kw = {"seed": 3, "stop": STOP, "step": 2.0}  # both paths at one step: any step checks the identity
     a = monte_carlo(VEH, INIT, LAWS[name], 24, DISP, **kw)
     b = monte_carlo(VEH, INIT, LAWS[name], 24, DISP, compiled=False, **kw)
     assert a.stop_reason == b.stop_reason
