@@ -62,7 +62,8 @@ def test_compiled_monte_carlo_equals_the_numpy_lockstep():
 
     veh = VehicleModel(7000.0, 20.0, AERO)
     disp = Dispersions(speed=5.0, flight_path_angle=math.radians(0.05), mass=0.02, drag=0.05, density=0.1)
-    kw = {"seed": 4, "stop": StopConditions(mach_min=2.0), "heating": SuttonGraves(0.4)}
+    # both paths at one RK4 step: any step checks the identity, 2 s halves the numpy lockstep's cost
+    kw = {"seed": 4, "stop": StopConditions(mach_min=2.0), "heating": SuttonGraves(0.4), "step": 2.0}
     a = monte_carlo(veh, INIT, LAW, 40, disp, **kw)
     b = monte_carlo(veh, INIT, LAW, 40, disp, compiled=False, **kw)
     for k in (
