@@ -158,7 +158,7 @@ def test_the_phase_dynamics_are_the_simulators_equations(models):
 
 def test_pitching_moment_about_the_cg_and_its_slope(models):
     """C_m about the c.g. moves by N Δx from the surfaces' moment point (0.6 l_f), and the stability
-    output is its α derivative (checked by central differences; gated above Mach 1.2)."""
+    output is its α derivative (checked by central differences) at every Mach number by default."""
     from reentry.planet import EARTH
     from reentry.trajectory.dynamics import SphericalRotating
     from reentry.trajectory.eom import STATE_NAMES
@@ -184,6 +184,16 @@ def test_pitching_moment_about_the_cg_and_its_slope(models):
     normal = float(lq) * np.cos(a) + float(dq) * np.sin(a)
     expected = (float(mq) + (x_cg - 0.6 * p["length"]) * normal) / p["length"] ** 3
     assert float(out["pitching_moment"]) == pytest.approx(expected, rel=1e-9)
+    # at 250 m/s (Mach 0.8) as well: checked at every Mach number, as 001 does, unless a gate is asked for
+    y["speed"] = 250.0
+    sub = moment(a)
+    slope = (float(moment(a + h)["pitching_moment"]) - float(moment(a - h)["pitching_moment"])) / (2 * h)
+    assert float(sub["mach"]) < 0.9 and float(sub["stability"]) == pytest.approx(slope, rel=1e-5)
+    gated = xv.xv_ode(
+        replace(study, stability_mach=1.2), models, SphericalRotating.of(EARTH, "point_mass", rotation=True)
+    )
+    u = {"alpha": a, "bank": 0.0, "throttle": 1.0, "elevon": 0.02}
+    assert abs(float(_numeric(gated, y, u, p)[1]["stability"])) < 1e-6 * abs(slope)
 
 
 def test_the_problem_transcribes_with_its_constraints_finite_at_the_guess(models):

@@ -105,10 +105,16 @@ def test_the_summary_counts_the_nodes_and_says_where_the_cg_would_trim(models, t
     # 001's +-10 deg cannot trim these eight nodes about any one c.g.; +-57 deg (the surfaces' linear
     # extension) can, and the window's c.g. trims each node by the brute-force search too
     assert every is None
-    wide = xv.XVStudy(elevon=(-1.0, 1.0))
+    # (stability checked above Mach 1.2 here: on these 10-sample test surfaces a subsonic node of the
+    # window is unstable, so with the study's default, every Mach number, no c.g. does it stably)
+    wide = xv.XVStudy(elevon=(-1.0, 1.0), stability_mach=1.2)
     w = trim_summary(trim_check(_flight(table3, 3500.0), wide, models), wide)["phases"][0]
     lo, hi = w["cg_share_trimming_every_node_stably"]
     assert lo < hi
+    everywhere = xv.XVStudy(elevon=(-1.0, 1.0))
+    e = trim_summary(trim_check(_flight(table3, 3500.0), everywhere, models), everywhere)["phases"][0]
+    assert e["cg_share_trimming_every_node"] == w["cg_share_trimming_every_node"]
+    assert e["stability_checked"] == MACH.size and e["cg_share_trimming_every_node_stably"] is None
     x = 0.5 * (lo + hi) * table3["length"]
     assert all(all(_brute(models, wide, table3, x, m, a)) for m, a in zip(MACH, ALPHA, strict=True))
 

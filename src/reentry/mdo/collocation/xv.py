@@ -163,7 +163,8 @@ class XVStudy:
     trim: bool = True
     stability: bool = True
     tank: bool = True
-    stability_mach: float = 1.2
+    stability_mach: float = 0.0
+    """the static stability is constrained above this Mach number only (0: at every one, as 001 does)"""
     tps_unit_mass: float = hasa.HASA_TPS_UNIT_MASS
     fixed: Mapping = field(default_factory=dict)
     acceleration_duration: tuple[float, float] = (60.0, 3000.0)
@@ -369,16 +370,21 @@ def xv_ode(study: XVStudy, models: XVModels, dynamics: SphericalRotating):
             "load_factor": q * lq / (mass * 9.80665),
             "load_margin": q * lq / (mass * 9.80665) - p["max_load_factor"],
             "pitching_moment": moment,
-            # above ``stability_mach`` only (smoothly gated over ±0.05): the family's subsonic neutral point
-            # lies at ~42 % of l_f by the panel method (issue 17's open 001 item), ahead of any c.g. the
-            # engines at 0.3-0.55 l_f allow, where 001 holds it behind its 57 % c.g.
-            "stability": ca.jacobian(moment, alpha)
-            * 0.5
-            * (1.0 + ca.tanh((mach - study.stability_mach) / 0.05)),
+            "stability": _gated(ca.jacobian(moment, alpha), mach, study.stability_mach),
         }
         return deriv, out
 
     return ode
+
+
+def _gated(slope, mach, mach_min: float):
+    """The stability output: dC_m/dα everywhere (001: "the vehicle always satisfies ... the longitudinal
+    static stability condition"), or only above ``mach_min`` > 0, smoothly gated over ±0.05. The gate was
+    1.2 while the panel method put the subsonic neutral point at 42 % of l_f, ahead of any c.g. the
+    engines allow (issue 17, fixed by the base wake: 63.7 % at Mach 0.3, behind 001's 57 % c.g.)."""
+    if mach_min <= 0.0:
+        return slope
+    return slope * 0.5 * (1.0 + ca.tanh((mach - mach_min) / 0.05))
 
 
 def xv_problem(
