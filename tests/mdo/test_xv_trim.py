@@ -1,5 +1,7 @@
 """The co-design's trim and stability check (mdo.collocation.xv_trim) against a brute-force search of the
-same moment: the elevon on a fine grid between 001's limits, the α derivative by its own difference."""
+same moment: the elevon on a fine grid between 001's limits, the α derivative by its own difference at
+the setting nearest the root (the drag's δ_e² term makes the derivative vary with δ_e: interpolating it
+between two settings called stable nodes of a stability-limited optimum unstable)."""
 
 from __future__ import annotations
 
@@ -8,7 +10,7 @@ import pytest
 
 from reentry.mdo.collocation import xv
 from reentry.mdo.collocation.result import CollocationResult, NLPSize, PhaseSolution
-from reentry.mdo.collocation.xv_trim import trim_check, trim_summary
+from reentry.mdo.collocation.xv_trim import STABILITY_TOLERANCE, trim_check, trim_summary
 
 MACH = np.array([0.3, 0.6, 0.9, 1.5, 3.0, 5.0, 5.0, 0.4])
 ALPHA = np.radians([2.0, 6.0, 9.0, 1.0, 4.0, 8.0, 0.5, 10.0])
@@ -39,7 +41,7 @@ def _brute(models, study, p, x_cg, mach, alpha):
         return False, False
     k = int(np.argmin(np.abs(c)))
     slope = (cm(alpha + 1e-5)[k] - cm(alpha - 1e-5)[k]) / 2e-5
-    return True, bool(mach <= study.stability_mach or slope < 0.0)
+    return True, bool(mach <= study.stability_mach or slope <= STABILITY_TOLERANCE)
 
 
 @pytest.fixture(scope="module")

@@ -307,6 +307,10 @@ def masses(study: XVStudy, models: XVModels, p: Mapping, xp=ca) -> tuple[dict, d
     return m, x
 
 
+#: the scale of the stability path constraint, dC_m/dα as M/(q l_f³) per rad
+STABILITY_SCALE = 1e-3
+
+
 def centre_of_gravity(study: XVStudy, models: XVModels, p: Mapping, mass, xp=ca):
     """x of the c.g. [m] with ``mass`` [kg] on board: the dry components at their centroids
     (:func:`masses`), the propellant left at the tank's."""
@@ -433,7 +437,7 @@ def xv_problem(
     scales = {
         "mass": p0["gross_mass"], "longitude": 0.01, "latitude": 0.01, "heading": 1.0,
         "flight_path_angle": 0.1, "thrust_margin": 1e4, "load_margin": 1.0, "pitching_moment": 1e-3,
-        "stability": 1e-3, "throttle": 1.0, "elevon": 0.1, "alpha": 0.1, "bank": 1.0,
+        "stability": STABILITY_SCALE, "throttle": 1.0, "elevon": 0.1, "alpha": 0.1, "bank": 1.0,
     }  # fmt: skip
     states = {
         "radius": (r0, r0 + 40_000.0),

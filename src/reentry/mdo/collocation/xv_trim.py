@@ -9,11 +9,12 @@ nodes the elevon's range cannot trim about the flight's c.g., where the c.g. wou
 which nodes no c.g. both trims and is stable (the two conditions then exclude each other at that α).
 
 The moment is the NLP's (:func:`.xv.pitching_moment` of the surfaces, the c.g. of
-:func:`.xv.centre_of_gravity`). The surfaces are linear in δ_e, so at a node the moment about any c.g. is
-linear in δ_e: the elevon trims a c.g. if the moment changes sign between the two limits, at the root
-between them, and the moment's α derivative (a central difference; the surfaces are quadratic in α) is
-taken at that root. Stability is checked above ``study.stability_mach``, as the NLP gates it. Candidate
-c.g. positions: a grid of :data:`CG_POINTS` over ``CG_SHARES`` of l_f."""
+:func:`.xv.centre_of_gravity`). The elevon trims a c.g. where the moment changes sign between two
+neighbouring settings of :data:`ELEVON_POINTS` across the limits, and the moment's α derivative (a
+central difference; the surfaces are quadratic in α) is evaluated at that root: stable at or below
+:data:`STABILITY_TOLERANCE`. Stability is checked above ``study.stability_mach`` (every Mach number by
+default), as the NLP gates it. Candidate c.g. positions: a grid of :data:`CG_POINTS` over ``CG_SHARES``
+of l_f."""
 
 from __future__ import annotations
 
@@ -22,8 +23,22 @@ from dataclasses import dataclass
 import numpy as np
 
 from reentry.mdo.collocation.result import CollocationResult
-from reentry.mdo.collocation.xv import XVModels, XVStudy, centre_of_gravity, geometry_of, pitching_moment
+from reentry.mdo.collocation.transcription import FEASIBILITY_TOLERANCE
+from reentry.mdo.collocation.xv import (
+    STABILITY_SCALE,
+    XVModels,
+    XVStudy,
+    centre_of_gravity,
+    geometry_of,
+    pitching_moment,
+)
 
+#: elevon settings between the study's limits where the moment is evaluated (its roots between them)
+ELEVON_POINTS = 11
+#: the slope dC_m/dα (as M/(q l_f³) per rad) counted as stable: the NLP's, its feasibility tolerance on
+#: the path constraint scaled by :data:`.xv.STABILITY_SCALE` (an optimum "at the very limit of the static
+#: stability", as 001's, has slopes of -1e-10 there)
+STABILITY_TOLERANCE = FEASIBILITY_TOLERANCE * STABILITY_SCALE
 #: the c.g. positions tried, as shares of l_f
 CG_SHARES = (0.3, 0.8)
 CG_POINTS = 501
@@ -62,31 +77,40 @@ class PhaseTrim:
         return self.stable_at.any(axis=1)
 
 
-def _moment(models: XVModels, geometry, length, mach, alpha, elevon, x):
-    """The moment about ``x`` (broadcast against the nodes) and its α derivative."""
+def _moment(models: XVModels, coefficients, length, mach, alpha, elevon, x):
+    """The moment about ``x`` (n, k) or (1, k) at the nodes' Mach and α (n,) with the elevon ``elevon``
+    (a number or (n, k)), and its α derivative; ``coefficients``: the surfaces' at the geometry."""
+    m, e = mach[:, None], np.broadcast_to(elevon, np.broadcast_shapes(np.shape(x), (mach.size, 1)))
     out = []
     for a in (alpha, alpha + ALPHA_STEP, alpha - ALPHA_STEP):
-        lq, dq, mq = models.aero.forces(geometry, mach, a, np.full_like(mach, elevon), np)
-        out.append(pitching_moment(lq[:, None], dq[:, None], mq[:, None], a[:, None], x, length, np))
+        lq, dq, mq = models.aero.forces_from(coefficients, m, a[:, None], e, np)
+        out.append(pitching_moment(lq, dq, mq, a[:, None], x, length, np))
     return out[0], (out[1] - out[2]) / (2.0 * ALPHA_STEP)
 
 
-def _window(models, geometry, length, study, mach, alpha, x, checked):
-    """(trims, stable) at the c.g. positions ``x`` ((n, k) or (1, k)) of each node."""
-    c0, s0 = _moment(models, geometry, length, mach, alpha, study.elevon[0], x)
-    c1, s1 = _moment(models, geometry, length, mach, alpha, study.elevon[1], x)
-    trims = c0 * c1 <= 0.0
+def _window(models, coef, length, study, mach, alpha, x, checked):
+    """(trims, stable) at the c.g. positions ``x`` ((n, k) or (1, k)) of each node: the first sign change
+    of the moment between neighbouring settings of :data:`ELEVON_POINTS` across the limits, its root
+    there by linear interpolation (the moment is near-linear in δ_e: only the drag has a δ_e² term), and
+    the α derivative evaluated at that root (it is not linear in δ_e: measured at a stability-limited
+    optimum, +1.8e-5 at both limits and -7e-10 at the trim)."""
+    settings = np.linspace(*study.elevon, ELEVON_POINTS)
+    cm = np.stack([_moment(models, coef, length, mach, alpha, e, x)[0] for e in settings])
+    cross = cm[:-1] * cm[1:] <= 0.0
+    trims = cross.any(axis=0)
+    j = np.argmax(cross, axis=0)
+    c0, c1 = np.take_along_axis(cm[:-1], j[None], 0)[0], np.take_along_axis(cm[1:], j[None], 0)[0]
     with np.errstate(invalid="ignore", divide="ignore"):
-        w = np.where(trims, c0 / (c0 - c1), 0.0)
-    w = np.nan_to_num(w, nan=0.0)
-    slope = (1.0 - w) * s0 + w * s1  # linear in δ_e as the moment is: its value at the trimming δ_e
-    return trims, trims & (~checked[:, None] | (slope < 0.0))
+        w = np.clip(np.nan_to_num(np.where(trims, c0 / (c0 - c1), 0.0), nan=0.0), 0.0, 1.0)
+    root = settings[j] + w * (settings[1] - settings[0])
+    slope = _moment(models, coef, length, mach, alpha, root, x)[1]
+    return trims, trims & (~checked[:, None] | (slope <= STABILITY_TOLERANCE))
 
 
 def trim_check(result: CollocationResult, study: XVStudy, models: XVModels) -> tuple[PhaseTrim, ...]:
     """The trim and stability window at every node of ``result``'s phases (see the module docstring)."""
     p = dict(result.parameters)
-    geometry, length = geometry_of(p), float(p["length"])
+    coef, length = models.aero.coefficients(geometry_of(p), np), float(p["length"])
     grid = np.linspace(*CG_SHARES, CG_POINTS) * length
     out = []
     for ph in result.phases:
@@ -94,12 +118,12 @@ def trim_check(result: CollocationResult, study: XVStudy, models: XVModels) -> t
         alpha = np.asarray(ph.controls["alpha"], float)
         x_cg = np.asarray(centre_of_gravity(study, models, p, np.asarray(ph.states["mass"], float), np))
         checked = mach > study.stability_mach
-        trims, stable_at = _window(models, geometry, length, study, mach, alpha, grid[None, :], checked)
-        trimmed, stable = _window(models, geometry, length, study, mach, alpha, x_cg[:, None], checked)
+        trims, stable_at = _window(models, coef, length, study, mach, alpha, grid[None, :], checked)
+        trimmed, stable = _window(models, coef, length, study, mach, alpha, x_cg[:, None], checked)
         alphas = np.linspace(*study.alpha, ALPHA_POINTS)
         at = [np.full_like(mach, a) for a in alphas]
         ok = np.column_stack(
-            [_window(models, geometry, length, study, mach, a, x_cg[:, None], checked)[1][:, 0] for a in at]
+            [_window(models, coef, length, study, mach, a, x_cg[:, None], checked)[1][:, 0] for a in at]
         )
         window = np.full((mach.size, 2), np.nan)
         rows = ok.any(axis=1)
