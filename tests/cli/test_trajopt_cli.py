@@ -136,6 +136,7 @@ XV = ROOT / "examples" / "studies" / "hypersonic_xv.toml"
         ("approach_altitude_min_m", "1500.0"),  # above the gate's top (approach_altitude_max_m 1000)
         ("acceptable_tolerance", "0.0"),
         ("fuselage_depth_ratio", "0.9"),
+        ("initial_guess", '"flown"'),
     ],
 )
 def test_codesign_table_refuses_bad_values_naming_the_key(tmp_path, capsys, key, bad):

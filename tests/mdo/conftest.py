@@ -10,7 +10,15 @@ XV_SAMPLES = Path(__file__).parent / "data" / "xv_surface_samples.json"
 
 
 @pytest.fixture(scope="session")
-def models():
+def samples():
+    """The 10 sampled vehicles of tests/mdo/data/xv_surface_samples.json."""
+    out = xv.load_samples(XV_SAMPLES, {"test": "10 samples, seed 5, two engines"})
+    assert out is not None
+    return out
+
+
+@pytest.fixture(scope="session")
+def models(samples):
     """The study's models on 10 sampled vehicles (tests/mdo/data/xv_surface_samples.json, written by
     xv.sample_surfaces on the family's default mesh: Latin hypercube seed 5 in the sampling box)."""
     from reentry.atmosphere import US76_ATMOSPHERE
@@ -18,8 +26,6 @@ def models():
     from reentry.mdo.collocation.propulsion import SmoothPropulsion
     from reentry.trajectory.propulsion import precooled_turbojet
 
-    samples = xv.load_samples(XV_SAMPLES, {"test": "10 samples, seed 5, two engines"})
-    assert samples is not None
     aero, geometry = xv.fit_surfaces(samples)
     air = SmoothAtmosphere.of(US76_ATMOSPHERE, (-2000.0, 60_000.0))
     return xv.XVModels(aero, geometry, SmoothPropulsion.of(precooled_turbojet()), air)

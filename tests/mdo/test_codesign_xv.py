@@ -3,7 +3,6 @@ is built from, checked against the numeric models they stand for."""
 
 import math
 from dataclasses import replace
-from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -89,9 +88,6 @@ def test_study_refuses_a_case_it_does_not_know():
     assert xv.XVStudy(case=2).heading_change == pytest.approx(math.pi)
 
 
-DATA = Path(__file__).parent / "data" / "xv_surface_samples.json"
-
-
 def _numeric(ode, x, u, p):
     """The phase ode (written for CasADi symbols) evaluated at numbers: derivatives and outputs."""
     sx = {k: ca.SX.sym(k) for k in (*x, *u, *p)}
@@ -101,14 +97,13 @@ def _numeric(ode, x, u, p):
     return np.asarray(d).ravel(), dict(zip(out, np.asarray(o).ravel(), strict=True))
 
 
-def test_the_fit_keeps_every_analysed_point_the_subsonic_alpha_8_included(models):
+def test_the_fit_keeps_every_analysed_point_the_subsonic_alpha_8_included(models, samples):
     """fit_surfaces (FIT_VERSION 2) interpolates each sampled vehicle's analysed forces at every Mach and
     (α, δ_e) point, α = 8° below Mach 1.1 included. Until version 2 those were replaced by the extension
     of the 0° and 4° points (drag parabolic through them), which misses these samples' analysed α = 8°
     drag at Mach 0.3 by up to 18 % (median 3.5 %): this test's second half."""
     from reentry.mdo.xv_aero import xv_engine_depth, xv_screen
 
-    samples = xv.load_samples(DATA, {"test": "10 samples, seed 5, two engines"})
     forces, _ = xv_screen(dict(samples.forces))
     s = np.column_stack([samples.shapes, xv_engine_depth(samples.shapes[:, 1], samples.shapes[:, 2])])
     for i, key in enumerate(("L/q", "D/q", "M/q")):
@@ -362,7 +357,7 @@ def _record_run(monkeypatch, tmp_path, solver, study, options=None, key="k", gue
     monkeypatch.setattr(xv_solve, "xv_problem", lambda st, models, planet, start, *a, **k: (st, start))
     record = xv_solve.StepRecord(tmp_path / "steps", key)
     opts = options or xv_solve.SolverOptions()
-    return xv_solve.solve_xv(study, None, None, opts, guess=guess, record=record)
+    return xv_solve.solve_xv(study, None, None, opts, guess=guess, record=record, initial="analytic")
 
 
 def test_a_killed_codesign_resumes_after_its_last_finished_step(monkeypatch, tmp_path):
@@ -469,7 +464,9 @@ def test_the_last_step_is_refined_from_its_solution_and_recorded_with_its_passes
     monkeypatch.setattr(xv_solve, "solve", solver := _Solver())
     monkeypatch.setattr(xv_solve, "xv_problem", lambda st, models, planet, start, *a, **k: (st, start))
     record = xv_solve.StepRecord(tmp_path / "steps", "k")
-    result, log, _ = xv_solve.solve_xv(study, None, None, None, record=record, refinement=refining)
+    result, log, _ = xv_solve.solve_xv(
+        study, None, None, None, record=record, refinement=refining, initial="analytic"
+    )
     assert len(refiner.calls) == 1
     st, opts, tol, passes, cap, first = refiner.calls[0]
     assert st.intervals == (80, 80) and (tol, passes, cap) == (1e-5, 3, 120) and not opts.expand
@@ -482,11 +479,15 @@ def test_the_last_step_is_refined_from_its_solution_and_recorded_with_its_passes
     again, refiner2 = _Solver(), _Refiner()
     monkeypatch.setattr(xv_solve, "solve", again)
     monkeypatch.setattr(xv_solve, "refine", refiner2)
-    result2, log2, _ = xv_solve.solve_xv(study, None, None, None, record=record, refinement=refining)
+    result2, log2, _ = xv_solve.solve_xv(
+        study, None, None, None, record=record, refinement=refining, initial="analytic"
+    )
     assert again.calls == [] and refiner2.calls == []
     assert result2.parameters == result.parameters and log2[-1][0] == log[-1][0]
     # another tolerance is another step: solved and refined again, the steps before it read back
-    xv_solve.solve_xv(study, None, None, None, record=record, refinement=xv_solve.Refining(1e-6))
+    xv_solve.solve_xv(
+        study, None, None, None, record=record, refinement=xv_solve.Refining(1e-6), initial="analytic"
+    )
     assert len(again.calls) == 1 and len(refiner2.calls) == 1
 
 
@@ -495,7 +496,9 @@ def test_a_failed_refinement_keeps_the_unrefined_step_as_the_last_converged(monk
     monkeypatch.setattr(xv_solve, "refine", _Refiner(fail=True))
     monkeypatch.setattr(xv_solve, "solve", solver := _Solver())
     monkeypatch.setattr(xv_solve, "xv_problem", lambda st, models, planet, start, *a, **k: (st, start))
-    result, log, converged = xv_solve.solve_xv(study, None, None, None, refinement=xv_solve.Refining(1e-5))
+    result, log, converged = xv_solve.solve_xv(
+        study, None, None, None, refinement=xv_solve.Refining(1e-5), initial="analytic"
+    )
     assert not result.success and not log[-1][1]
     assert converged.success and converged.parameters["gross_mass"] == len(solver.calls)
 

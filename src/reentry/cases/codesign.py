@@ -236,7 +236,9 @@ def run_codesign(
     refining = None
     if spec.refine_tolerance is not None:
         refining = Refining(spec.refine_tolerance, spec.refine_passes, spec.refine_max_intervals)
-    result, steps, converged = solve_xv(study, models, planet, opts, record=record, refinement=refining)
+    result, steps, converged = solve_xv(
+        study, models, planet, opts, record=record, refinement=refining, initial=spec.initial_guess
+    )
     p = dict(result.parameters)
     numeric = {k: float(v) for k, v in xv.masses(study, models, p, np)[0].items()}
     rei = _reintegrate(result, study, models, planet, atmosphere, method) if result.success else ()
@@ -249,11 +251,15 @@ def run_codesign(
                        converged, earlier, trim)  # fmt: skip
 
 
+def last_converged(steps) -> str:
+    """The name of the last step of ``steps`` ((name, success, iterations) rows) that converged."""
+    return next(n for n, ok, _ in reversed(steps) if ok)
+
+
 def _trim(study: xv.XVStudy, models: xv.XVModels, flown, steps) -> dict | None:
     """Whether trim and stability can hold along ``flown`` (the optimum or the last converged step)."""
     if flown is None or not (study.trim or study.stability):
         return None
     from reentry.mdo.collocation.xv_trim import trim_check, trim_summary
 
-    name = next(n for n, ok, _ in reversed(steps) if ok)
-    return {"flight": name, **trim_summary(trim_check(flown, study, models), study)}
+    return {"flight": last_converged(steps), **trim_summary(trim_check(flown, study, models), study)}

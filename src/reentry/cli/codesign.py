@@ -27,6 +27,8 @@ _AUX = ("aero_", "geo_")
 def summary(run) -> dict:
     """The JSON summary: solution, vehicle, masses (NLP and the mesh's numeric model), 001's figures,
     the flight's features, re-integration."""
+    from reentry.cases.codesign import last_converged
+
     s = run.result.summary()
     st = run.study
     s["vehicle"] = {k: float(v) for k, v in run.geometry.items()}
@@ -40,7 +42,7 @@ def summary(run) -> dict:
     if run.converged is not None:
         c = run.converged
         s["converged_step"] = {
-            "step": next(n for n, ok, _ in reversed(run.steps) if ok),
+            "step": last_converged(run.steps),
             "gross_mass_kg": float(c.parameters["gross_mass"]),
             "parameters": {k: float(v) for k, v in c.parameters.items() if not k.startswith(_AUX)},
             "features": features(c),

@@ -148,6 +148,12 @@ class CodesignSpec(_Refined):
     refine_max_intervals: int = Field(
         120, ge=4, le=2000, description="the refinement stops before a phase would pass this many intervals"
     )
+    initial_guess: Literal["simulated", "analytic"] = Field(
+        "simulated",
+        description="the first step's guess: 'simulated', the start vehicle flown by the NLP's dynamics "
+        "under a climb, transonic dive and 50 kPa guidance (mdo/collocation/xv_simulated.py); 'analytic', "
+        "a constant-dynamic-pressure profile that is not a flight (xv_guess.initial_guess)",
+    )
 
     @model_validator(mode="after")
     def _check(self) -> CodesignSpec:

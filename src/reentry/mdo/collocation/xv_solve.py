@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from reentry.errors import InputError
 from reentry.files import atomic_path
 from reentry.mass.hypersonic import LH2_DENSITY
 from reentry.mdo.collocation.models import guess_from_solution
@@ -21,6 +22,7 @@ from reentry.mdo.collocation.refine import refine
 from reentry.mdo.collocation.solve import solve
 from reentry.mdo.collocation.xv import XVModels, XVStudy, geometry_values, parameters, xv_problem
 from reentry.mdo.collocation.xv_guess import START
+from reentry.mdo.collocation.xv_simulated import simulated_guess
 from reentry.planet import Planet
 
 #: the largest mesh (intervals per phase) whose NLP :func:`solve_xv` builds as one expanded SX graph
@@ -37,6 +39,7 @@ def solve_xv(
     hold_first: bool = False,
     record: StepRecord | None = None,
     refinement: Refining | None = None,
+    initial: str = "simulated",
 ):
     """001's problem solved in steps, each from the last one's optimum (states, controls, parameters):
 
@@ -63,15 +66,24 @@ def solve_xv(
     mapped when they may pass :data:`EXPANDED_INTERVALS`), the log's name of the step then giving the
     intervals and largest interval error of every solve.
 
-    ``guess``: the parameters to start from (default :data:`.xv_guess.START`). ``record``: where each
+    ``guess``: the parameters to start from (default :data:`.xv_guess.START`); ``initial``: the first
+    step's states and controls, ``"simulated"`` (the start's vehicle flown by the NLP's dynamics,
+    :func:`.xv_simulated.simulated_guess`, which also sets its intake, propellant, T_max and n_max) or
+    ``"analytic"`` (:func:`.xv_guess.initial_guess`). ``record``: where each
     converged step's result is kept as it finishes, and read back instead of solved again when the same
     step of the same problem is asked for (a killed run resumes after its last finished step). Returns
     (the last result, [(step, success, iterations)], the last converged step's result or None); a step
     that fails ends the sequence with its result (``success`` False, its worst violations)."""
+    if initial not in ("simulated", "analytic"):
+        raise InputError("initial", f"must be 'simulated' or 'analytic', got {initial!r}")
     opts = options or SolverOptions()
     params, phases, log, result = dict(START if guess is None else guess), None, [], None
-    converged, key, index, reached = None, repr(sorted(params.items())), -1, [params]
+    converged, key, index = None, repr((sorted(params.items()), initial)), -1
     steps = solve_steps(study, coarse, hold_first)
+    if initial == "simulated":
+        first = simulated_guess(steps[0][1], models, planet, params)
+        params, phases = dict(first.parameters), first.phases
+    reached = [params]
     for name, st, held in _continued(steps, models, reached):
         index += 1
         step_opts = replace(opts, expand=opts.expand and expanded(st))

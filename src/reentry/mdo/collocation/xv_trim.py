@@ -112,6 +112,7 @@ def trim_check(result: CollocationResult, study: XVStudy, models: XVModels) -> t
     p = dict(result.parameters)
     coef, length = models.aero.coefficients(geometry_of(p), np), float(p["length"])
     grid = np.linspace(*CG_SHARES, CG_POINTS) * length
+    alphas = np.linspace(*study.alpha, ALPHA_POINTS)
     out = []
     for ph in result.phases:
         mach = np.asarray(ph.outputs["mach"], float)
@@ -120,7 +121,6 @@ def trim_check(result: CollocationResult, study: XVStudy, models: XVModels) -> t
         checked = mach > study.stability_mach
         trims, stable_at = _window(models, coef, length, study, mach, alpha, grid[None, :], checked)
         trimmed, stable = _window(models, coef, length, study, mach, alpha, x_cg[:, None], checked)
-        alphas = np.linspace(*study.alpha, ALPHA_POINTS)
         at = [np.full_like(mach, a) for a in alphas]
         ok = np.column_stack(
             [_window(models, coef, length, study, mach, a, x_cg[:, None], checked)[1][:, 0] for a in at]
