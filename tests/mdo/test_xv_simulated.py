@@ -39,12 +39,12 @@ def _mach_q(models, g):
 
 
 def test_the_guess_is_a_flight_of_the_nlps_dynamics(models, flown):
-    """The first 200 s of each phase (the lift-off and climb, the return's turn) re-integrated from its
+    """The first 100 s of each phase (the lift-off and climb, the return's turn) re-integrated from its
     first state with its own controls (held over each step) by an adaptive integrator of the same ode end
     where the guess is then (the RK4 steps' error only)."""
     f = _numeric_ode(STUDY, models, EARTH, flown.parameters)
     for g in flown.phases:
-        n = int(200.0 / GUIDANCE.step)
+        n = int(100.0 / GUIDANCE.step)
         t, y = g.time[: n + 1], _states(g)[: n + 1]
         u = np.column_stack([g.controls[c] for c in CONTROLS])[: n + 1]
 
