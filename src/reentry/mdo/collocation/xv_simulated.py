@@ -2,13 +2,16 @@
 starting parameters flown by the NLP's own phase dynamics (:func:`.xv.xv_ode`, evaluated at numbers),
 under a simple closed-loop guidance, by fixed-step RK4.
 
-- **Acceleration**, full throttle from lift-off (the take-off model's speed, on the ground): the lift
-  follows a climb to the altitude at which the dynamic pressure is ``q_fraction`` of the limit (no lower
-  than ``climb_floor``): a flight-path command proportional to the altitude error, the lift that turns
-  the path to it in ``path_time``, α the one that gives that lift (0 to the study's α limit, on a 0.1°
-  grid of the surfaces); the bank turns the heading at the mean rate of its whole change over the
-  expected flight (case 1; zero in case 2, as 001 asks). It ends at the study's final Mach number, or
-  at the phase's longest duration.
+- **Acceleration**, full throttle from lift-off (the take-off model's speed, on the ground), as 001
+  §III.A describes its optimal flights: low and accelerating to ``climb_mach``, then a climb at the
+  angle that keeps a small acceleration (``climb_acceleration`` of g of excess thrust left) up to
+  ``dive_altitude``, a dive at ``dive_angle`` through the transonic drag rise until ``dive_exit_mach``
+  or the dynamic-pressure limit, then along ``q_fraction`` of that limit to the study's final Mach
+  number (or the phase's longest duration). The flight-path command closes the altitude error in
+  ``altitude_time``, with the climb that keeps to the constant-pressure line as the speed grows; the
+  lift turns the path to it in ``path_time`` and α is the one that gives that lift (0 to the study's α
+  limit, on a 0.1° grid of the surfaces). The bank turns the heading at the mean rate of its whole
+  change over ``expected_duration`` (case 1; zero in case 2, as 001 asks).
 - **Return**, engines off: the same lift law with the dynamic pressure falling linearly with the
   kinetic energy to the approach's, the bank turning the heading to the take-off point (at most
   ``bank_max``). It ends at the approach speed or altitude, or at the phase's longest duration.
@@ -16,10 +19,12 @@ under a simple closed-loop guidance, by fixed-step RK4.
   surfaces) within its limits when the study asks for trim, α then the one that gives the lift at that
   elevon; else it stays at 0.
 
-The guess is a trajectory of the NLP's equations, so its defects are those of the step (RK4 at ``step``
-against Hermite–Simpson at the mesh), not the analytic guess's (:func:`.xv_guess.initial_guess`, whose
-states are not a flight); it is not closed (the return does not end over the take-off point) and its
-constraints are not all met: IPOPT does that.
+The guess is a trajectory of the NLP's equations; on the NLP's mesh its defects come only from the
+transcription's interpolation of it (the controls are held over each RK4 step): on the test surfaces,
+20 intervals a phase, the worst scaled defect is 3.6 against 67 for the analytic guess
+(:func:`.xv_guess.initial_guess`, whose states are not a flight). It is not closed (the return does not
+end over the take-off point) and its constraints are not all met: IPOPT does that. The return's
+longest flight is 5,000 s, the return phase's duration bound in :func:`.xv.xv_problem`.
 """
 
 from __future__ import annotations
@@ -54,8 +59,11 @@ class FlightGuidance:
     """The guess's guidance (module docstring). ``step`` [s]: RK4 step; ``q_fraction``: the acceleration's
     dynamic pressure as a share of the limit; ``climb_floor`` [m]; ``path_time`` [s]: the time in which
     the lift turns the flight path to its command; ``altitude_time`` [s]: the time in which that command
-    closes the altitude error (γ = Δh / (V t), at most ``path_max``); ``expected_duration`` [s]: the whole
-    flight, for case 1's turn rate."""
+    closes the altitude error (γ = Δh / (V t), at most ``path_max`` [rad]); ``expected_duration`` [s]: the
+    whole flight, for case 1's turn rate; the acceleration's climb and dive (module docstring):
+    ``climb_mach``, ``dive_altitude`` [m], ``dive_angle`` [rad], ``dive_exit_mach``, and
+    ``climb_acceleration``, the excess thrust over weight the climb keeps (the dive starts below half of
+    it)."""
 
     step: float = 1.0
     q_fraction: float = 1.0
