@@ -124,6 +124,8 @@ ENGINE_MASS_PER_AREA = 3290.0
 ENGINE_MASS_PER_ENGINE = 232.0
 ROLLING_FRICTION = 0.03
 TAKEOFF_ALPHA = 10.0 * DEG
+#: the return phase's duration bounds [s]
+RETURN_DURATION = (60.0, 5000.0)
 
 
 def engine_mass(intake_area, engine_count: int):
@@ -461,7 +463,7 @@ def xv_problem(
         mesh=clustered_mesh(study.intervals[0], start=True),
     )  # fmt: skip
     ret = Phase(
-        "return", STATE_NAMES, ctl, ode, (60.0, 5000.0), g2,
+        "return", STATE_NAMES, ctl, ode, RETURN_DURATION, g2,
         final={"radius": (r0 + study.approach_floor, r0 + study.approach[0]),
                "speed": (20.0, study.approach[1]), "longitude": 0.0, "latitude": 0.0,
                "heading": study.heading + study.heading_change},

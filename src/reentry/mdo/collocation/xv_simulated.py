@@ -24,7 +24,7 @@ transcription's interpolation of it (the controls are held over each RK4 step): 
 20 intervals a phase, the worst scaled defect is 3.6 against 67 for the analytic guess
 (:func:`.xv_guess.initial_guess`, whose states are not a flight). It is not closed (the return does not
 end over the take-off point) and its constraints are not all met: IPOPT does that. The return's
-longest flight is 5,000 s, the return phase's duration bound in :func:`.xv.xv_problem`.
+longest flight is the return phase's longest duration (:data:`.xv.RETURN_DURATION`).
 """
 
 from __future__ import annotations
@@ -36,8 +36,10 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
+from reentry.constants import G0
 from reentry.mdo.collocation.problem import Guess
 from reentry.mdo.collocation.xv import (
+    RETURN_DURATION,
     XVModels,
     XVStudy,
     centre_of_gravity,
@@ -49,8 +51,8 @@ from reentry.mdo.collocation.xv import (
 from reentry.planet import Planet, initial_heading
 from reentry.trajectory.dynamics import SphericalRotating
 from reentry.trajectory.eom import STATE_NAMES
+from reentry.units import wrap_pi
 
-G0 = 9.80665
 CONTROLS = ("alpha", "bank", "throttle", "elevon")
 
 
@@ -177,10 +179,6 @@ class _Pilot:
         return float(np.clip(-m[0] / slope, lo, hi)) if slope != 0.0 else 0.0
 
 
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
-
-
 def _fly(f, pilot: _Pilot, y0: np.ndarray, t_max: float, law, done) -> tuple:
     """RK4 with the controls held over each step (as the law gives them at its start): times, states,
     controls and the ode's outputs at each time."""
@@ -268,7 +266,10 @@ def _flight(study, models, planet, p: Mapping, g: FlightGuidance) -> tuple:
         s = np.clip(rate * mass * v * math.cos(gam) / max(weight, 1.0), -0.8, 0.8)
         return float(math.atan(s))  # level-turn bank: tan σ = V ψ' / g
 
-    mode, last = ["low"], [0.0]  # the acceleration's law state: low, climb, dive, supersonic; the last α
+    mode, last = (
+        ["low"],
+        [0.0],
+    )  # the acceleration's law state (low, climb, dive, supersonic); the last α flown
 
     def accelerate(y):
         h, mach = y[0] - r0, pilot.mach(y[0] - r0, y[3])
@@ -290,11 +291,8 @@ def _flight(study, models, planet, p: Mapping, g: FlightGuidance) -> tuple:
         last[0] = float(c[0])
         return c
 
-    def mach_of(y):
-        return pilot.mach(y[0] - r0, y[3])
-
     t1, y1, u1, o1 = _fly(f, pilot, y0, study.acceleration_duration[1], accelerate,
-                      lambda y: mach_of(y) >= study.final_mach)  # fmt: skip
+                      lambda y: pilot.mach(y[0] - r0, y[3]) >= study.final_mach)  # fmt: skip
     top, v_end = y1[-1], study.approach[1]
     e_top = top[3] ** 2 - v_end**2
     q_end = 0.5 * pilot.density(0.5 * study.approach[0]) * v_end**2
@@ -302,15 +300,17 @@ def _flight(study, models, planet, p: Mapping, g: FlightGuidance) -> tuple:
     def glide(y):
         share = float(np.clip((y[3] ** 2 - v_end**2) / e_top, 0.0, 1.0))
         q_t = q_end + share * (q_acc - q_end)
-        err = _wrap(float(initial_heading(y[1], y[2], 0.0, 0.0)) - y[5])  # to the take-off point
+        err = float(wrap_pi(float(initial_heading(y[1], y[2], 0.0, 0.0)) - y[5]))  # to the take-off point
         bank = float(np.clip(2.0 * err, -study.bank_max, study.bank_max))
-        return pilot.controls(y, pilot.path_to(y, q_t, G0 * (pilot.excess(y, last[0], 0.0) - math.sin(y[4]))),
-                              bank, 0.0)  # fmt: skip
+        slowing = G0 * (pilot.excess(y, last[0], 0.0) - math.sin(y[4]))
+        c = pilot.controls(y, pilot.path_to(y, q_t, slowing), bank, 0.0)
+        last[0] = float(c[0])
+        return c
 
     def landed(y):
         return y[3] <= v_end or y[0] - r0 <= study.approach[0]
 
-    t2, y2, u2, o2 = _fly(f, pilot, top, 5000.0, glide, landed)
+    t2, y2, u2, o2 = _fly(f, pilot, top, RETURN_DURATION[1], glide, landed)
     peaks = {k: max(float(np.max(o1[k])), float(np.max(o2[k]))) for k in ("thrust", "load_factor")}
     phases = (_guess(t1, y1, u1), _guess(t1[-1] + t2, y2, u2))
-    return phases, bool(mach_of(top) >= study.final_mach), peaks
+    return phases, bool(pilot.mach(top[0] - r0, top[3]) >= study.final_mach), peaks
