@@ -121,10 +121,9 @@ def trim_check(result: CollocationResult, study: XVStudy, models: XVModels) -> t
         checked = mach > study.stability_mach
         trims, stable_at = _window(models, coef, length, study, mach, alpha, grid[None, :], checked)
         trimmed, stable = _window(models, coef, length, study, mach, alpha, x_cg[:, None], checked)
-        at = [np.full_like(mach, a) for a in alphas]
-        ok = np.column_stack(
-            [_window(models, coef, length, study, mach, a, x_cg[:, None], checked)[1][:, 0] for a in at]
-        )
+        n, k = mach.size, alphas.size  # every (node, α) pair in one call, node-major
+        ok = _window(models, coef, length, study, np.repeat(mach, k), np.tile(alphas, n),
+                     np.repeat(x_cg, k)[:, None], np.repeat(checked, k))[1][:, 0].reshape(n, k)  # fmt: skip
         window = np.full((mach.size, 2), np.nan)
         rows = ok.any(axis=1)
         window[rows, 0] = alphas[np.argmax(ok[rows], axis=1)]
