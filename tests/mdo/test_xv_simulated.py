@@ -152,3 +152,31 @@ def test_its_collocation_defects_are_far_below_the_analytic_guesses(models, flow
 def test_solve_xv_refuses_an_unknown_initial_guess():
     with pytest.raises(InputError, match="initial"):
         xv_solve.solve_xv(STUDY, None, None, initial="flown")
+
+
+def test_solve_xv_starts_from_the_flight_and_says_when_it_falls_short(monkeypatch):
+    """The first step's problem gets the simulated flight's parameters and phases, its log line says so,
+    and a guess that never reached the final Mach is warned about in one line."""
+    from reentry.mdo.collocation.xv_simulated import SimulatedGuess
+
+    phases = initial_guess(STUDY, EARTH, START)
+    short = SimulatedGuess(phases, {**START, "intake_area": 0.7}, reached=False)
+    monkeypatch.setattr(xv_solve, "simulated_guess", lambda *a, **k: short)
+    seen = []
+
+    def problem(st, models, planet, start, phase_guesses, **k):
+        seen.append((start, phase_guesses))
+        return st
+
+    def solver(st, options):
+        from reentry.mdo.collocation.result import CollocationResult, NLPSize
+
+        size = NLPSize(1, 1, 1, 1)
+        return CollocationResult(False, "s", "m", 3, 1.0, (), {}, (), size, 0.0, options.method)
+
+    monkeypatch.setattr(xv_solve, "xv_problem", problem)
+    monkeypatch.setattr(xv_solve, "solve", solver)
+    with pytest.warns(UserWarning, match=r"does not reach Mach 5 within 1200 s.*0\.7 m2 intake"):
+        _, log, _ = xv_solve.solve_xv(STUDY, None, EARTH)
+    assert seen[0][0]["intake_area"] == 0.7 and seen[0][1] is phases
+    assert log == [("design (from the simulated flight)", False, 3)]

@@ -7,6 +7,7 @@ from __future__ import annotations
 import hashlib
 import math
 import pickle
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -83,6 +84,13 @@ def solve_xv(
     if initial == "simulated":
         first = simulated_guess(steps[0][1], models, planet, params)
         params, phases = dict(first.parameters), first.phases
+        if not first.reached:
+            warnings.warn(
+                f"the simulated initial guess does not reach Mach {steps[0][1].final_mach:g} within "
+                f"{steps[0][1].acceleration_duration[1]:.0f} s, even with a "
+                f"{params['intake_area']:.3g} m2 intake; the first step starts from that flight",
+                stacklevel=2,
+            )
     reached = [params]
     for name, st, held in _continued(steps, models, reached):
         index += 1
@@ -107,6 +115,8 @@ def solve_xv(
             result, passes = loaded
         if passes:
             name += ", refined: " + "; ".join(f"{n} intervals, largest error {e:.1e}" for n, e in passes)
+        if index == 0 and initial == "simulated":
+            name += " (from the simulated flight)"
         log.append((name, result.success, result.iterations))
         if not result.success:
             break
