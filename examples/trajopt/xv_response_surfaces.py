@@ -12,18 +12,18 @@ src/reentry/mdo/data/xv_aero_model.json); ``--forces PATH.npz`` keeps the analys
 
 Measured (30 samples, 12 held out; inclination mesh 28 fuselage panels around a section, 8 per wing
 chord; the panel method on XV_SUBSONIC_MESH's airframe, 24 × 40 hull panels and 6 per chord, the same for
-every vehicle; 2 shared cores, load 4): analysis 371 s for the 84 vehicles' meshes, fit 165 s for the
-120 surfaces; xv_screen dropped none of the 1200 training cells (it would flag 3 of the 480 held-out
-ones, one wide, swept vehicle's at Mach 0.7–0.9, α 4–8°, with a regular lift curve: not failures, so
-the held-out error is on every cell).
+every vehicle; c_w 2.1–2.9 m, see ``LOWER``; 2 shared cores, one other process): analysis 149 s for the
+84 vehicles' meshes, fit 15 s for the 120 surfaces; xv_screen dropped none of the 1200 training cells
+nor would it any of the 480 held-out ones.
 
+- 86 of 001 Table 2's 96 surfaces meet 1e-2 (78 with the box's c_w up to 3.2).
 - Supersonic (Mach 1.5–6, inclination methods): all 48 of Table 2's and the 24 at 1.5, 2 meet 1e-2;
-  L/q 1.3e-4 – 1.2e-3, D/q 4.1e-4 – 6.2e-3 (worst at (0, −8°), Mach 3–4), M/q 4.6e-4 – 3.3e-3.
-- Subsonic and transonic (0.3–1.1, panel method): 30 of 48 meet (L/q 11, D/q 10, M/q 9), 11 of the
-  12 at Mach 0.3; L/q 1.7e-3 – 0.11 (001 Fig. 3's surface, Mach 0.3 at (0, 0): 7.3e-3), D/q 2.8e-4 –
-  5.2e-2, M/q 2.2e-3 – 0.44. The misses are at α = 4°, 8° (and D/q at Mach 0.9): 1.1e-2 – 0.11 but
-  M/q at Mach 0.9, α = 4° (0.44, its leave-one-out estimate 2.3e-2, the error spread over the held-out
-  vehicles): the 30-sample fit of surfaces that are now smooth along each input (1-D sweeps).
+  L/q 1.7e-4 – 1.2e-3, D/q 3.9e-4 – 7.6e-3 (worst at (0, −8°), Mach 2), M/q 6.0e-4 – 3.7e-3.
+- Subsonic and transonic (0.3–1.1, panel method): 38 of 48 meet (L/q 14, D/q 13, M/q 11; with c_w up
+  to 3.2: 30); L/q 1.2e-3 – 2.7e-2 (001 Fig. 3's surface, Mach 0.3 at (0, 0): 8.5e-3), D/q 1.4e-4 –
+  3.0e-2, M/q 2.6e-3 – 2.3e-2. The misses: L/q at Mach 0.7 (0, −8°) and 0.9 α = 4°, D/q at Mach 0.9
+  α = 4°, 8° and 1.1 α = 8°, M/q at Mach 0.3 α = 4°, 0.7 α = 0, 4°, 0.9 α = 4° and 1.1 α = 0
+  (1.1e-2 – 3.0e-2). With c_w up to 3.2 they reached 0.44 (M/q at Mach 0.9, α = 4°).
 - Before, on the family's union mesh (16 around, panel size from the perimeter): 8 of 48 met (D/q
   only), Fig. 3's surface 2.85e-2, α = 4°, 8° L/q and M/q 0.27 – 1.3. Measured causes, at Mach 0.3,
   α = 8°, in 1-D sweeps about the box's centre: the hull's along count (length / panel size) changing
@@ -78,9 +78,13 @@ from reentry.mdo.xv_aero import (
 #: θ_f 3°, c_w 2.50, Λ 53.3°/55.7°). Inside it the family has no kink of its own: θ_f ≥ 2.5° with
 #: h_f ≤ 0.48 keeps the ramp (0.5 h_f / tan θ_f ≤ 5.5 m) below its 0.6 l_f cap, the nose radius is then
 #: 0.1 h_f, and w_f ≥ 1.35 m keeps the two 0.393 m² engine boxes at their own aspect (width
-#: min(√A, 0.95 w_f / 2)).
+#: min(√A, 0.95 w_f / 2)). c_w 2.1–2.9, 001's four optima (all 2.50 at 10 m) in the middle: from 3.0 m
+#: the wing root's trailing edge (0.6 l_f + c_w) lies behind the tails' leading edge (their root chord
+#: grows with c_w; 0.13 m ahead of it at 2.9), the two cut the same hull stations, and the panel
+#: method's L/q at α = 0 jumped by up to 0.023 m² between c_w steps of 0.02 m, a quarter of its
+#: standard deviation over the box (1-D sweep about the box's centre). The box was 2.1–3.2.
 LOWER = np.array([1.35, 0.26, 2.5, 2.1, 45.0])
-UPPER = np.array([2.10, 0.46, 5.0, 3.2, 62.0])
+UPPER = np.array([2.10, 0.46, 5.0, 2.9, 62.0])
 MACH = XV_MODEL_MACH
 
 
