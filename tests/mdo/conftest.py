@@ -20,7 +20,9 @@ def samples():
 @pytest.fixture(scope="session")
 def models(samples):
     """The study's models on 10 sampled vehicles (tests/mdo/data/xv_surface_samples.json, written by
-    xv.sample_surfaces on the family's default mesh: Latin hypercube seed 5 in the sampling box)."""
+    xv.sample_surfaces on the family's default mesh: Latin hypercube seed 5 in the sampling box of
+    SURFACES_VERSION 6, c_w 2.25-3.55 m: four of them lie beyond today's 2.92 m, outside the unit box the
+    fit normalizes by. The tests' figures were measured on these vehicles)."""
     from reentry.atmosphere import US76_ATMOSPHERE
     from reentry.mdo.collocation.models import SmoothAtmosphere
     from reentry.mdo.collocation.propulsion import SmoothPropulsion

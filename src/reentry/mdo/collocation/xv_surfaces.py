@@ -17,9 +17,16 @@ from reentry.errors import InputError
 from reentry.mdo.surrogates import fit_surface
 from reentry.mdo.xv_aero import XV_INPUTS
 
-#: the shape box at l_f = 10 m that the response surfaces are sampled on (XV_INPUTS order, degrees)
+#: the shape box at l_f = 10 m that the response surfaces are sampled on (XV_INPUTS order, degrees). c_w up
+#: to 2.85 m, so that every sampled wing's root trailing edge (0.6 l_f + c_w) stays ahead of the tails'
+#: leading edge, which it reaches at c_w 3.0 m; beyond, the two cut the same hull stations and the panel
+#: method's subsonic forces scatter (examples/trajopt/xv_response_surfaces.py's ``LOWER``). With c_w up to
+#: 3.4 m (sampled to 3.55) the surfaces' held-out NMSE at Mach 0.3 and 0.9 (L/q, D/q, M/q at 001's four
+#: (α, δ_e) points, 20 random vehicles of the box) had a median of 3.3e-2 and reached 0.21, 5 of the 24
+#: within 1e-2, their errors twice as large on the vehicles with c_w > 2.95 m; now 9.6e-3, at most 4.0e-2,
+#: 13 of 24. 001's four optima scale to c_w 2.50 m.
 SHAPE_LOWER = (1.4, 0.30, 2.0, 2.4, 45.0)
-SHAPE_UPPER = (2.2, 0.48, 5.0, 3.4, 60.0)
+SHAPE_UPPER = (2.2, 0.48, 5.0, 2.85, 60.0)
 SHAPE_PARAMETERS = ("width", "height", "ramp", "chord", "sweep")  # NLP names of the XV_INPUTS
 #: the box the surfaces are sampled in: the design box widened by 15 % of its size on each side, so that the
 #: optimizer's corners (where minimum mass drives a design) lie inside the samples' hull rather than where
@@ -97,8 +104,9 @@ class GeometryModel:
 
 
 #: format of the surfaces file (aerodynamics and geometry), bumped when the sampled analysis changes
-#: (6: the subsonic panel method on xv_aero's one airframe layout for every vehicle)
-SURFACES_VERSION = 6
+#: (6: the subsonic panel method on xv_aero's one airframe layout for every vehicle; 7: the box's c_w up to
+#: 2.85 m, :data:`SHAPE_UPPER`)
+SURFACES_VERSION = 7
 #: version of what :func:`fit_surfaces` makes of the samples (part of a co-design's step-record key, not of
 #: the samples' key: the samples stay valid). 2: the α = 8° points up to Mach 1.1 fitted as analysed. Until
 #: then they were replaced by the extension of the 0° and 4° points (lift and moment linear in α, drag
@@ -172,9 +180,12 @@ def sample_surfaces(shapes, engine_count: int, fixed: Mapping, progress=None) ->
 def fit_surfaces(samples: SurfaceSamples):
     """The aerodynamic model (:func:`reentry.mdo.surrogates.fit_xv_model`) and the
     :class:`GeometryModel` through ``samples``, in the sampling box. One shape parameter per surface
-    (``anisotropic=False``): the per-input widths of the Nelder–Mead search cost ~250 times more (8.6 s a
-    surface against 0.03 s, measured), 40 minutes for the study's 151 surfaces. Every sampled point is
-    fitted as analysed, α = 8° below Mach 1.1 included (see :data:`FIT_VERSION`)."""
+    (``anisotropic=False``): on the study's 25 vehicles the per-input widths of the Nelder–Mead search
+    (11.4 against 0.7 CPU-s for the 144 surfaces) lowered the held-out median NMSE of the Mach 0.3 and 0.9
+    surfaces only from 9.6e-3 to 7.7e-3 (15 of 24 within 1e-2 against 13), and on the tests' 10 vehicles
+    the simulated guess's 2 s RK4 steps over its first 100 s then missed an adaptive integration's speed
+    by 4.2e-4 of it, against 1.3e-5. Every sampled point is fitted as analysed, α = 8° below Mach 1.1
+    included (see :data:`FIT_VERSION`)."""
     from reentry.mdo.xv_aero import fit_xv_model, xv_screen
 
     forces, _ = xv_screen(dict(samples.forces))  # the panel method's gross failures left out per surface
