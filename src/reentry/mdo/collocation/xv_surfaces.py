@@ -23,8 +23,9 @@ from reentry.mdo.xv_aero import XV_INPUTS
 #: method's subsonic forces scatter (examples/trajopt/xv_response_surfaces.py's ``LOWER``). With c_w up to
 #: 3.4 m (sampled to 3.55) the surfaces' held-out NMSE at Mach 0.3 and 0.9 (L/q, D/q, M/q at 001's four
 #: (α, δ_e) points, 20 random vehicles of the box) had a median of 3.3e-2 and reached 0.21, 5 of the 24
-#: within 1e-2, their errors twice as large on the vehicles with c_w > 2.95 m; now 9.6e-3, at most 4.0e-2,
-#: 13 of 24. 001's four optima scale to c_w 2.50 m.
+#: within 1e-2; on the vehicles with c_w > 2.95 m the root-mean-square errors at α 0-8° were 1.9-2.9
+#: times those below it for M/q, 0.8-1.9 times for L/q. Now 9.6e-3, at most 4.0e-2, 13 of 24. 001's four
+#: optima scale to c_w 2.50 m.
 SHAPE_LOWER = (1.4, 0.30, 2.0, 2.4, 45.0)
 SHAPE_UPPER = (2.2, 0.48, 5.0, 2.85, 60.0)
 SHAPE_PARAMETERS = ("width", "height", "ramp", "chord", "sweep")  # NLP names of the XV_INPUTS
