@@ -524,3 +524,27 @@ def test_the_reintegrated_engines_are_the_nlps_to_1e_4():
     assert np.max(np.abs(isp_table / isp - 1.0)) < 1e-5
     coarse, _ = reintegration_engines(models, 0.4, grid=(121, 161))(mach, alt)
     assert np.max(np.abs(coarse / (0.4 * fa) - 1.0)) > 5e-4
+
+
+def _tail_lead_gap(chord: float) -> float:
+    """The tails' leading edge less the wing root's trailing edge [m] of the family's vehicle at l_f 10 m
+    (the family's other parameters: its defaults; the tails' root chord grows with the wing area)."""
+    from reentry.geometry.families import vehicle_geometry
+    from reentry.geometry.families.hypersonic_xv import HypersonicXVParameters
+
+    mesh, _ = vehicle_geometry("hypersonic_xv", {"fuselage_length_m": 10.0, "wing_root_chord_m": chord})
+    tail = mesh.corners[mesh.tag_mask("tail_right", "tail_left")]
+    return float(tail[..., 0].min()) - (HypersonicXVParameters().wing_station * 10.0 + chord)
+
+
+def test_no_sampled_wing_reaches_the_tails():
+    """Both surface boxes end their c_w before the wing root's trailing edge reaches the tails' leading
+    edge: from there the two cut the same hull stations and the panel method's subsonic forces scatter
+    (xv_surfaces.SHAPE_UPPER). The check can fail: at c_w 3.05 m the edges overlap."""
+    from reentry.mdo.xv_aero import XV_INPUTS, XV_MODEL_FILE, XVAeroModel
+
+    chord = XV_INPUTS.index("wing_root_chord_m")
+    shipped = XVAeroModel.load(XV_MODEL_FILE).bounds()["wing_root_chord_m"][1]
+    for upper in (xv.SAMPLE_UPPER[chord], shipped):
+        assert _tail_lead_gap(upper) > 0.05
+    assert _tail_lead_gap(3.05) < 0.0
