@@ -266,10 +266,8 @@ def _flight(study, models, planet, p: Mapping, g: FlightGuidance) -> tuple:
         s = np.clip(rate * mass * v * math.cos(gam) / max(weight, 1.0), -0.8, 0.8)
         return float(math.atan(s))  # level-turn bank: tan σ = V ψ' / g
 
-    mode, last = (
-        ["low"],
-        [0.0],
-    )  # the acceleration's law state (low, climb, dive, supersonic); the last α flown
+    mode = ["low"]  # the acceleration's law state: low, climb, dive, supersonic
+    last = [0.0]  # the last α flown
 
     def accelerate(y):
         h, mach = y[0] - r0, pilot.mach(y[0] - r0, y[3])
