@@ -15,9 +15,16 @@ predicted by the surface fitted to the others, in closed form (Rippa 1999, Adv. 
 error at sample i is c_i / (K⁻¹)_ii with c = K⁻¹ (y − f₀)): first one ε for all inputs (the best of a
 log-spaced list), then the five ε_j from there by Nelder–Mead on log ε_j within the list's range
 (``anisotropic``). Shape parameters whose system is worse conditioned than 1/``RCOND`` are refused (their
-weights would be large and cancelling, so the surface would depend on rounding). 001 optimizes β_j and
-the sample placement by its ref. [13], which is not reproduced. The samples come from a Latin hypercube
-(:func:`latin_hypercube`).
+weights would be large and cancelling, so the surface would depend on rounding).
+
+001 optimizes β_j and the arrangement of the samples by its ref. [13], which it does not print. Here the
+samples start from a Latin hypercube (:func:`latin_hypercube`) and are added in batches where the fitted
+surfaces are least determined by the samples they have (:func:`infill`): the candidate of the largest
+power function P(x)² = 1 − k(x)ᵀ K⁻¹ k(x) (k_i(x) the Gaussian of centre i at x, K the system above), the
+factor by which the interpolation error at x is bounded (Schaback 1995, Adv. Comput. Math. 3; Wendland
+2005, *Scattered Data Approximation*, §11.1), averaged over the surfaces and their own shape parameters.
+It is 0 at a sample and 1 far from all; it depends on where the samples are, not on their values, so a
+batch is chosen point by point, each chosen point taken as a centre before the next.
 
 A surface evaluates on numbers, numpy arrays (broadcast) or CasADi symbols (:meth:`ResponseSurface.
 evaluate` with ``xp=casadi``), so an optimizer can carry the geometry as NLP parameters.
@@ -48,6 +55,9 @@ FloatArray = NDArray[np.float64]
 EPSILONS = tuple(np.geomspace(0.03, 20.0, 40))
 #: smallest eigenvalue ratio λ_min / λ_max of the Gaussian system accepted by the fit
 RCOND = 1e-8
+#: ridge values λ tried by leave-one-out where the analysis scatters (the subsonic panel method's, whose
+#: forces move by a few thousandths of their spread between nearby vehicles; K has a unit diagonal)
+SMOOTHING = (0.0, *np.geomspace(1e-8, 1e-2, 13))
 
 
 def is_casadi(xp: Any) -> bool:
@@ -61,7 +71,8 @@ class ResponseSurface:
 
     ``lower``/``upper``: the box the inputs are normalized by, (d,); ``epsilon``: the shape parameters
     ε_j in the unit box, (d,); ``centres``: the samples in the unit box, (n, d); ``weights``: w_i, (n,);
-    ``offset``: f₀; ``loo_error``: the leave-one-out mean-square error at these ε_j."""
+    ``offset``: f₀; ``loo_error``: the leave-one-out mean-square error at these ε_j; ``smoothing``: the
+    ridge λ the weights were solved with, (K + λ I) w = y − f₀ (0: the surface interpolates)."""
 
     names: tuple[str, ...]
     lower: FloatArray
@@ -71,6 +82,7 @@ class ResponseSurface:
     weights: FloatArray
     offset: float
     loo_error: float
+    smoothing: float = 0.0
 
     @property
     def widths(self) -> FloatArray:
@@ -122,6 +134,7 @@ class ResponseSurface:
             "weights": self.weights.tolist(),
             "offset": float(self.offset),
             "loo_error": float(self.loo_error),
+            "smoothing": float(self.smoothing),
         }
 
     @classmethod
@@ -133,13 +146,16 @@ class ResponseSurface:
             )
             c = np.asarray(data["centres"], float).reshape(w.size, lo.size)
             offset, loo = float(data["offset"]), float(data["loo_error"])
+            smoothing = float(data.get("smoothing", 0.0))
         except (KeyError, TypeError, ValueError) as exc:
             raise InputError("surface", f"not a response surface record: {exc}") from None
         if not (len(names) == lo.size == hi.size == eps.size) or np.any(hi <= lo):
             raise InputError(
                 "surface", "a response surface record needs lower < upper, one name and epsilon per input"
             )
-        return cls(names, lo, hi, eps, c, w, offset, loo)
+        if not (np.isfinite(smoothing) and smoothing >= 0.0):
+            raise InputError("surface", f"a response surface's smoothing must be >= 0, got {smoothing}")
+        return cls(names, lo, hi, eps, c, w, offset, loo, smoothing)
 
 
 def _unit(p: FloatArray, lower: FloatArray, upper: FloatArray, names) -> FloatArray:
@@ -148,34 +164,31 @@ def _unit(p: FloatArray, lower: FloatArray, upper: FloatArray, names) -> FloatAr
     return (p - lower) / (upper - lower)
 
 
-def _system(x: FloatArray, epsilon) -> tuple[FloatArray, FloatArray] | None:
+def _system(x: FloatArray, epsilon) -> tuple[FloatArray, FloatArray]:
     """Eigenvalues and eigenvectors of the Gaussian matrix K of the unit-box samples ``x`` at shape
-    parameters ``epsilon``; ``None`` where it is worse conditioned than 1/RCOND."""
+    parameters ``epsilon``."""
     z = x * epsilon
-    k = np.exp(-np.sum((z[:, None, :] - z[None, :, :]) ** 2, axis=-1))
-    lam, v = np.linalg.eigh(k)
+    return np.linalg.eigh(np.exp(-np.sum((z[:, None, :] - z[None, :, :]) ** 2, axis=-1)))
+
+
+def _weights(system, y: FloatArray, smoothing: float = 0.0) -> tuple[FloatArray, FloatArray] | None:
+    """(weights, leave-one-out errors) of the surface through y (with ridge λ = ``smoothing``) on the
+    eigen-``system`` of K, or ``None`` where K + λ I is worse conditioned than 1/RCOND."""
+    lam, v = system
+    lam = lam + smoothing
     if not lam[0] > RCOND * lam[-1]:
         return None
-    return lam, v
-
-
-def _weights(x: FloatArray, y: FloatArray, epsilon) -> tuple[FloatArray, FloatArray] | None:
-    """(weights, leave-one-out errors) of the surface through y at x, or ``None`` (ill-conditioned)."""
-    s = _system(x, epsilon)
-    if s is None:
-        return None
-    lam, v = s
     w = v @ ((v.T @ y) / lam)
-    inv_diag = (v * v) @ (1.0 / lam)  # diag(K⁻¹)
-    return w, w / inv_diag  # Rippa: y_i − f̂_(−i)(x_i) = c_i / (K⁻¹)_ii
+    inv_diag = (v * v) @ (1.0 / lam)  # diag((K + λ I)⁻¹)
+    return w, w / inv_diag  # Rippa: y_i − f̂_(−i)(x_i) = c_i / ((K + λ I)⁻¹)_ii
 
 
-def leave_one_out_error(x: FloatArray, y: FloatArray, epsilon) -> float:
+def leave_one_out_error(x: FloatArray, y: FloatArray, epsilon, smoothing: float = 0.0) -> float:
     """Mean square of f_i − f̂_(−i)(x_i): each sample predicted by the surface fitted without it
     (``epsilon``: one shape parameter, or one per input; ``x`` in the unit box; ``y`` with the offset
-    already taken off); ``inf`` where the system is too ill-conditioned."""
+    already taken off; ``smoothing``: the ridge λ); ``inf`` where the system is too ill-conditioned."""
     eps = np.broadcast_to(np.asarray(epsilon, float), (x.shape[1],))
-    out = _weights(x, y, eps)
+    out = _weights(_system(x, eps), y, smoothing)
     return np.inf if out is None else float(np.mean(out[1] ** 2))
 
 
@@ -188,39 +201,53 @@ def fit_surface(
     epsilons: tuple[float, ...] = EPSILONS,
     anisotropic: bool = True,
     offset: bool = True,
+    smoothing: tuple[float, ...] = (0.0,),
 ) -> ResponseSurface:
     """The Gaussian RBF surface through ``values`` (n,) at ``samples`` (n, d), inputs normalized by the
     box [``lower``, ``upper``], the shape parameter chosen by leave-one-out among ``epsilons``, then
     (``anisotropic``) one per input by Nelder–Mead on the leave-one-out error; ``offset``: fit y − ȳ
-    and add ȳ back (else exactly eq. 2, f₀ = 0)."""
+    and add ȳ back (else exactly eq. 2, f₀ = 0); ``smoothing``: ridge values λ ≥ 0 tried by leave-one-out
+    with each shape parameter (the default, 0 alone, interpolates; a λ > 0 lets the surface pass beside
+    samples whose analysis scatters, see :data:`SMOOTHING`)."""
     s = np.asarray(samples, float)
     y = np.asarray(values, float)
     lo, hi = np.asarray(lower, float).ravel(), np.asarray(upper, float).ravel()
     names = tuple(names) or tuple(f"p{j}" for j in range(lo.size))
+    ridge = np.asarray(smoothing, float).ravel()
     if lo.shape != hi.shape or np.any(hi <= lo) or len(names) != lo.size:
         raise InputError("bounds", "need lower < upper for every input, one name per input")
     if y.ndim != 1 or s.ndim != 2 or s.shape[0] != y.size or s.shape[0] < 3:
         raise InputError("samples", f"need (n, d) samples with n >= 3 and n values, got {s.shape}, {y.shape}")
     if not (np.all(np.isfinite(s)) and np.all(np.isfinite(y))):
         raise InputError("samples", "samples and values must be finite")
+    if ridge.size == 0 or not np.all(np.isfinite(ridge) & (ridge >= 0.0)):
+        raise InputError("smoothing", f"need one or more ridge values >= 0, got {list(ridge)}")
     x = _unit(s, lo, hi, names)
     f0 = float(np.mean(y)) if offset else 0.0
     r = y - f0
-    errors = [leave_one_out_error(x, r, e) for e in epsilons]
-    k = int(np.argmin(errors))
-    if not np.isfinite(errors[k]):
+
+    def loo(system, lam) -> float:
+        out = _weights(system, r, lam)
+        return np.inf if out is None else float(np.mean(out[1] ** 2))
+
+    grid = []
+    for e in epsilons:
+        system = _system(x, np.full(lo.size, e))
+        grid += [(loo(system, lam), float(e), float(lam)) for lam in ridge]
+    err, e, lam = min(grid)
+    if not np.isfinite(err):
         raise InputError("samples", "no shape parameter gives a solvable RBF system (repeated samples?)")
-    eps, err = np.full(lo.size, float(epsilons[k])), float(errors[k])
+    eps = np.full(lo.size, e)
     if anisotropic and lo.size > 1 and max(epsilons) > min(epsilons):
         res = minimize(
-            lambda z: leave_one_out_error(x, r, np.exp(z)), np.log(eps), method="Nelder-Mead",
+            lambda z: loo(_system(x, np.exp(z)), lam), np.log(eps), method="Nelder-Mead",
             bounds=[(np.log(min(epsilons)), np.log(max(epsilons)))] * lo.size,
             options={"maxiter": 100 * lo.size, "xatol": 1e-3, "fatol": 1e-4 * err},
         )  # fmt: skip
         if np.isfinite(res.fun) and res.fun < err:
             eps, err = np.exp(res.x), float(res.fun)
-    w, _ = _weights(x, r, eps)
-    return ResponseSurface(names, lo, hi, eps, x, w, f0, err)
+    w, _ = _weights(_system(x, eps), r, lam)
+    return ResponseSurface(names, lo, hi, eps, x, w, f0, err, lam)
 
 
 def nmse(predicted: ArrayLike, actual: ArrayLike) -> float:
@@ -237,6 +264,41 @@ def latin_hypercube(n: int, lower: ArrayLike, upper: ArrayLike, seed: int = 0) -
     lo, hi = np.asarray(lower, float).ravel(), np.asarray(upper, float).ravel()
     sampler = qmc.LatinHypercube(d=lo.size, seed=seed, optimization="random-cd")
     return qmc.scale(sampler.random(n), lo, hi)
+
+
+def power_function(surface: ResponseSurface, points: ArrayLike, extra: ArrayLike | None = None) -> FloatArray:
+    """P(x)² = 1 − k(x)ᵀ K⁻¹ k(x) of ``surface``'s centres and shape parameters at ``points`` (m, d) in
+    the inputs' units (the centres with ``extra`` (k, d) points added, if given): 0 at a centre, up to 1
+    away from them."""
+    x = _unit(np.atleast_2d(np.asarray(points, float)), surface.lower, surface.upper, surface.names)
+    c = surface.centres
+    if extra is not None and len(extra):
+        e = np.atleast_2d(np.asarray(extra, float))
+        c = np.vstack([c, _unit(e, surface.lower, surface.upper, surface.names)])
+    z, zc = x * surface.epsilon, c * surface.epsilon
+    k = np.exp(-np.sum((z[:, None, :] - zc[None, :, :]) ** 2, axis=-1))
+    lam, v = _system(c, surface.epsilon)
+    proj = k @ v
+    return np.clip(1.0 - np.sum(proj * proj / np.maximum(lam, RCOND * lam[-1]), axis=1), 0.0, 1.0)
+
+
+def infill(surfaces, candidates: ArrayLike, n: int) -> NDArray[np.intp]:
+    """Indices of ``n`` of the ``candidates`` (m, d), in the surfaces' inputs and units, chosen one by
+    one: each the candidate of the largest power function averaged over ``surfaces`` (all of one input
+    space), with the ones chosen before it added to every surface's centres."""
+    cand = np.atleast_2d(np.asarray(candidates, float))
+    surfaces = list(surfaces)
+    if not surfaces or n < 1 or n > cand.shape[0] or not np.all(np.isfinite(cand)):
+        raise InputError(
+            "infill", f"need surfaces, finite candidates and 1 <= n <= {cand.shape[0]}, got n={n}"
+        )
+    chosen: list[int] = []
+    for _ in range(n):
+        extra = cand[chosen]
+        score = np.mean([power_function(rs, cand, extra) for rs in surfaces], axis=0)
+        score[chosen] = -1.0
+        chosen.append(int(np.argmax(score)))
+    return np.array(chosen, dtype=np.intp)
 
 
 @functools.lru_cache(maxsize=16)
