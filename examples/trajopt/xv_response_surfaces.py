@@ -2,28 +2,43 @@
 over the five geometry inputs (w_f, h_f, θ_f, c_w, Λ; l_f = 10 m) at 001 Table 2's eight Mach numbers
 (0.3, 0.7, 0.9 panel method; 1.1 the transonic blend; 3–6 tangent cone / Prandtl–Meyer) and its four
 (α, δ_e) points, plus Mach 1.5 and 2 (so that the spline over Mach does not bridge 1.1–3), skin friction
-included at 50 kPa (sea level below Mach 0.84), from Latin-hypercube vehicles, checked on random
+included at 50 kPa (sea level below Mach 0.84), from Latin-hypercube and infill vehicles, checked on random
 held-out vehicles by the normalized mean-square error (001: < 1e-2 with 15–30 samples). Writes the
 fitted :class:`reentry.mdo.surrogates.XVAeroModel` with ``-o PATH`` (the shipped one is
-src/reentry/mdo/data/xv_aero_model.json); ``--forces PATH.npz`` keeps the analysis for a refit.
+src/reentry/mdo/data/xv_aero_model.json); ``--forces PATH.npz`` keeps the analysis (and the
+arrangement) for a refit.
 
     nice -n 10 .venv/bin/python examples/trajopt/xv_response_surfaces.py --samples 30 --held-out 12 \
         -o src/reentry/mdo/data/xv_aero_model.json --forces /tmp/xv_forces.npz
 
-Measured (30 samples, 12 held out; inclination mesh 28 fuselage panels around a section, 8 per wing
-chord; the panel method on XV_SUBSONIC_MESH's airframe, 24 × 40 hull panels and 6 per chord, the same for
-every vehicle; c_w 2.1–2.9 m, see ``LOWER``; 2 shared cores, one other process): analysis 149 s for the
-84 vehicles' meshes, fit 15 s for the 120 surfaces; xv_screen dropped none of the 1200 training cells
+The 30 training vehicles: 20 of a centred-discrepancy Latin hypercube (seed 3), then two rounds of 5
+chosen among 4000 random candidates where the mean power function of all 120 surfaces fitted so far is
+largest (``--initial``, ``--batch``, ``--candidates``; :func:`reentry.mdo.surrogates.infill`): 001's
+"optimized" arrangement, whose ref. [13] it does not print. The surfaces up to Mach 1.1 take a ridge
+chosen by leave-one-out (the panel method's forces scatter between nearby vehicles); those above
+interpolate.
+
+Measured (12 held out; inclination mesh 28 fuselage panels around a section, 8 per wing chord; the panel
+method on XV_SUBSONIC_MESH's airframe, 24 × 40 hull panels and 6 per chord, the same for every vehicle;
+c_w 2.1–2.9 m, see ``LOWER``; 2 shared cores, another run beside it): analysis and infill 244 s for the
+84 vehicles' meshes, fit 10 s for the 120 surfaces; xv_screen dropped none of the 1200 training cells
 nor would it any of the 480 held-out ones.
 
-- 86 of 001 Table 2's 96 surfaces meet 1e-2 (78 with the box's c_w up to 3.2).
-- Supersonic (Mach 1.5–6, inclination methods): all 48 of Table 2's and the 24 at 1.5, 2 meet 1e-2;
-  L/q 1.7e-4 – 1.2e-3, D/q 3.9e-4 – 7.6e-3 (worst at (0, −8°), Mach 2), M/q 6.0e-4 – 3.7e-3.
-- Subsonic and transonic (0.3–1.1, panel method): 38 of 48 meet (L/q 14, D/q 13, M/q 11; with c_w up
-  to 3.2: 30); L/q 1.2e-3 – 2.7e-2 (001 Fig. 3's surface, Mach 0.3 at (0, 0): 8.5e-3), D/q 1.4e-4 –
-  3.0e-2, M/q 2.6e-3 – 2.3e-2. The misses: L/q at Mach 0.7 (0, −8°) and 0.9 α = 4°, D/q at Mach 0.9
-  α = 4°, 8° and 1.1 α = 8°, M/q at Mach 0.3 α = 4°, 0.7 α = 0, 4°, 0.9 α = 4° and 1.1 α = 0
-  (1.1e-2 – 3.0e-2). With c_w up to 3.2 they reached 0.44 (M/q at Mach 0.9, α = 4°).
+- 85 of 001 Table 2's 96 surfaces meet 1e-2 on the 12 held out; on 48 held out (the 12 and 36 more of
+  the same seed, analysed once outside this script) 88 of 96, as the 30 Latin-hypercube vehicles with
+  interpolating surfaces gave (the shipped model before; 86 of 96 on the 12).
+- 001 Fig. 3's surface (L/q, Mach 0.3, (0, 0)): 1.4e-3 on the 12; on the three sets of 48 random vehicles
+  measured, 2.4e-3, 3.3e-3 and 2.7e-3 (before: 1.01e-2, 5.0e-3, 8.1e-3).
+- Supersonic (Mach 1.5–6, inclination methods): 70 of 72 on the 12 (D/q at (0, −8°), Mach 5 and 6:
+  1.2e-2, 1.6e-2), all 48 of Table 2's on the 48.
+- Subsonic and transonic (0.3–1.1, panel method), on the 12: 39 of 48 meet; the misses are L/q at Mach
+  0.9 α = 4°, D/q at 0.7 α = 8° and 0.9 α = 4°, 8° and (0, −8°), M/q at 0.7 and 0.9 α = 4°, 8°
+  (1.05e-2 – 1.04e-1). The worst on the 48 is D/q at Mach 0.9, α = 8°: 7.1e-2 (2.7e-2 the worst before,
+  L/q at 0.7 (0, −8°)).
+- Tried and not shipped (the same 48 held out; Fig. 3's surface on the three 48s; the Mach 4 test of
+  tests/validation): 15 + 3 × 5 infill with the ridge 85–87 of 96, Fig. 3 1.9e-3 – 3.6e-3, but the Mach
+  4 test's 12 vehicles at 1.5e-2 (L/q at (0, −8°)); 20 + one round of 10, 85 of 96 (Mach 1.5–6 45 of 48).
+  The infill seeks the box's edges; 20 starting vehicles keep its interior covered.
 - Before, on the family's union mesh (16 around, panel size from the perimeter): 8 of 48 met (D/q
   only), Fig. 3's surface 2.85e-2, α = 4°, 8° L/q and M/q 0.27 – 1.3. Measured causes, at Mach 0.3,
   α = 8°, in 1-D sweeps about the box's centre: the hull's along count (length / panel size) changing
@@ -45,8 +60,9 @@ with the stagnation panel), the engines' depth as a sixth input (the boxes' kink
 bottom), the sampled box kept clear of the family's other kinks (ramp cap, nose radius, engine width),
 and the surfaces fitted about their mean.
 
-Model checks (Table 3 two-engine vehicle): max L/D over α 0–8° at Mach 3, 4, 5: 4.05, 4.18, 4.26 (001:
-about 4); between grid points against the analysis (α 2°, 6°; δ_e −4°): L/q and D/q within 1–5 % at
+Model checks (Table 3 two-engine vehicle): max L/D over α 0–8° at Mach 3, 4, 5: 4.05, 4.18, 4.27 (001:
+about 4); between grid points against the analysis (α 2°, 6°; δ_e −4°; measured on the model before the
+infill, not again since): L/q and D/q within 1–5 % at
 Mach 1.75–4.5, 14 % at Mach 1.3 (the regime switch at 1.2); M/q off by up to 0.05 m³ at α = 2° (001's
 quadratic in α through 0, 4, 8°).
 """
@@ -59,7 +75,7 @@ from pathlib import Path
 
 import numpy as np
 
-from reentry.mdo.surrogates import latin_hypercube, nmse
+from reentry.mdo.surrogates import infill, latin_hypercube, nmse
 from reentry.mdo.xv_aero import (
     XV_ALPHA_ELEVON_DEG,
     XV_INPUTS,
@@ -95,10 +111,52 @@ def model_surface_at(rs, p):
     return rs(np.column_stack([p, xv_engine_depth(p[:, 1], p[:, 2])]))
 
 
+#: the panel method's regime (Mach 0.3–1.1, the transonic blend included): its forces scatter between
+#: nearby vehicles (see the box's note above), so these surfaces take the ridge chosen by leave-one-out
+#: (SMOOTHING); the inclination methods' (Mach 1.5–6) are smooth and interpolated
+SMOOTHED_UP_TO_MACH = 1.1
+
+
+def fit_model(train, forces, args, notes: str = ""):
+    """The model's surfaces: ridge-smoothed up to :data:`SMOOTHED_UP_TO_MACH` (not with
+    ``--no-smoothing``), interpolating above."""
+    smooth = None if args.no_smoothing else SMOOTHED_UP_TO_MACH
+    return fit_xv_model(train, forces, LOWER, UPPER, MACH, notes=notes, smoothed_up_to_mach=smooth)
+
+
+def arrange_samples(args, meshes):
+    """001's optimized arrangement of the samples: ``--initial`` Latin-hypercube vehicles, then rounds of
+    ``--batch`` more, each where the surfaces fitted so far are least determined by their samples
+    (:func:`reentry.mdo.surrogates.infill` over all the model's surfaces, among ``--candidates`` random
+    vehicles), until ``--samples``. Returns the vehicles (n, 5) and their analysis."""
+    train = latin_hypercube(args.initial, LOWER, UPPER, seed=3)
+    forces = xv_forces(train, MACH, XV_ALPHA_ELEVON_DEG, **meshes)
+    rng = np.random.default_rng(5)
+    while train.shape[0] < args.samples:
+        model = fit_model(train, xv_screen(forces)[0], args)
+        surfaces = [rs for per_output in model.surfaces for per_mach in per_output for rs in per_mach]
+        cand = rng.uniform(LOWER, UPPER, (args.candidates, 5))
+        n = min(args.batch, args.samples - train.shape[0])
+        new = cand[infill(surfaces, np.column_stack([cand, xv_engine_depth(cand[:, 1], cand[:, 2])]), n)]
+        more = xv_forces(new, MACH, XV_ALPHA_ELEVON_DEG, **meshes)
+        train = np.vstack([train, new])
+        forces = {k: np.concatenate([forces[k], more[k]]) for k in XV_OUTPUTS}
+        print(f"infill: {n} vehicles added, {train.shape[0]} samples", flush=True)
+    return train, forces
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--samples", type=int, default=30)
     ap.add_argument("--held-out", type=int, default=12)
+    ap.add_argument("--initial", type=int, default=20, help="Latin-hypercube samples before the infill")
+    ap.add_argument("--batch", type=int, default=5, help="samples added per infill round")
+    ap.add_argument("--candidates", type=int, default=4000, help="random candidates per infill round")
+    ap.add_argument(
+        "--no-smoothing",
+        action="store_true",
+        help="interpolating surfaces (no ridge chosen by leave-one-out)",
+    )
     ap.add_argument("--around", type=int, default=XVMesh().around_panels, help="fuselage panels around")
     ap.add_argument("--wing-resolution", type=int, default=XVMesh().wing_resolution)
     ap.add_argument("--subsonic-around", type=int, default=XV_SUBSONIC_MESH.around_panels)
@@ -118,15 +176,15 @@ def main() -> None:
     }
 
     t0 = time.perf_counter()
-    train = latin_hypercube(args.samples, LOWER, UPPER, seed=3)
     test = np.random.default_rng(4).uniform(LOWER, UPPER, (args.held_out, 5))
     if args.forces and Path(args.forces).exists():
         with np.load(args.forces) as z:
-            assert np.array_equal(z["train"], train) and np.array_equal(z["test"], test), "other samples"
+            assert np.array_equal(z["test"], test), "other held-out samples"
+            train = z["train"]
             f_train = {k: z["train " + k] for k in XV_OUTPUTS}
             f_test = {k: z["test " + k] for k in XV_OUTPUTS}
     else:
-        f_train = xv_forces(train, MACH, XV_ALPHA_ELEVON_DEG, **meshes)
+        train, f_train = arrange_samples(args, meshes)
         f_test = xv_forces(test, MACH, XV_ALPHA_ELEVON_DEG, **meshes)
         if args.forces:
             data = {"train " + k: v for k, v in f_train.items()} | {"test " + k: v for k, v in f_test.items()}
@@ -134,14 +192,24 @@ def main() -> None:
     t1 = time.perf_counter()
     box = dict(zip(XV_INPUTS, zip(LOWER.tolist(), UPPER.tolist(), strict=True), strict=True))
     notes = (
-        f"xv_response_surfaces.py: {args.samples} Latin-hypercube samples (seed 3) in {box}, meshes {meshes}"
+        f"xv_response_surfaces.py: {args.initial} Latin-hypercube samples (seed 3), then infill to "
+        f"{train.shape[0]} in batches of {args.batch} ({args.candidates} candidates a round, seed 5) in "
+        f"{box}, meshes {meshes}; "
+        + (
+            "interpolating"
+            if args.no_smoothing
+            else f"ridge by leave-one-out up to Mach {SMOOTHED_UP_TO_MACH}"
+        )
     )
     f_train, screened = xv_screen(f_train)
     _, screened_test = xv_screen(f_test)  # counted only: the held-out error is on every analysed cell
-    model = fit_xv_model(train, f_train, LOWER, UPPER, MACH, notes=notes)
+    model = fit_model(train, f_train, args, notes=notes)
     t2 = time.perf_counter()
     print(f"inputs {XV_INPUTS}; {args.samples} samples, {args.held_out} held out; meshes {meshes}")
-    print(f"aerodynamics {t1 - t0:.0f} s ({2 * (args.samples + args.held_out)} meshes), fit {t2 - t1:.1f} s")
+    print(
+        f"aerodynamics and infill {t1 - t0:.0f} s ({2 * (args.samples + args.held_out)} meshes), "
+        f"fit {t2 - t1:.1f} s"
+    )
     cells = screened[0].size
     print(
         f"screened (xv_screen): {int(screened[0].sum())} of {cells * args.samples} training and "

@@ -126,3 +126,26 @@ def test_smoothing_passes_beside_scattered_samples():
         fit_surface(s, y, lo, hi, smoothing=(0.0, -1e-6))
     with pytest.raises(InputError, match="smoothing"):
         ResponseSurface.from_dict(smooth.to_dict() | {"smoothing": -1.0})
+
+
+def test_xv_model_smooths_the_panel_methods_mach_numbers_only():
+    """fit_xv_model(smoothed_up_to_mach=1.1): the surfaces at 001 Table 2's Mach 0.3–1.1 take their ridge
+    from SMOOTHING (> 0 on forces with a 2 % scatter), those at Mach 3–6 interpolate."""
+    from reentry.mdo.xv_aero import XV_MACH, XV_OUTPUTS, fit_xv_model
+
+    lo, hi = np.array([1.35, 0.26, 2.5, 2.1, 45.0]), np.array([2.10, 0.46, 5.0, 2.9, 62.0])
+    s = latin_hypercube(20, lo, hi, seed=3)
+    u = (s - lo) / (hi - lo)
+    base = np.sin(2.0 * u[:, 0]) + u[:, 1] * u[:, 3] + 0.5 * u[:, 4]
+    scatter = 0.02 * np.std(base) * np.random.default_rng(1).standard_normal(20)
+    forces = {
+        key: np.repeat((base + scatter)[:, None, None], len(XV_MACH), 1).repeat(4, 2) for key in XV_OUTPUTS
+    }
+    model = fit_xv_model(s, forces, lo, hi, XV_MACH, anisotropic=False, smoothed_up_to_mach=1.1)
+    for per_mach in model.surfaces:
+        for m, row in zip(XV_MACH, per_mach, strict=True):
+            for rs in row:
+                if m <= 1.1:
+                    assert rs.smoothing in SMOOTHING and rs.smoothing > 0.0
+                else:
+                    assert rs.smoothing == 0.0

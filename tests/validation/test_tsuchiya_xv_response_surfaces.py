@@ -1,7 +1,9 @@
 """Seed 001 (Tsuchiya, Takenaka, Taguchi) §II.D: the response-surface aerodynamics of its hypersonic
 experimental vehicle, as shipped (:data:`reentry.mdo.surrogates.XV_MODEL_FILE`, fitted by
-examples/trajopt/xv_response_surfaces.py: Gaussian RBF surfaces from 30 Latin-hypercube vehicles, 001's
-96 and 24 more at Mach 1.5 and 2).
+examples/trajopt/xv_response_surfaces.py: Gaussian RBF surfaces, 001's 96 and 24 more at Mach 1.5 and 2,
+from 30 vehicles: 20 of a Latin hypercube and 10 placed by infill where the surfaces were least
+determined, 001's "optimized" arrangement; the panel method's surfaces, Mach 0.3–1.1, with a ridge chosen
+by leave-one-out).
 
 What 001 states and is compared:
 
@@ -82,7 +84,8 @@ def test_held_out_nmse_at_mach_4(model):
     """Twelve random vehicles in the model's box (as many as the example holds out: with six, the
     variance that normalizes the error is itself uncertain by ±60 %, and M/q at α = 0 read 1.2e-2 where
     twelve give 1.3e-3), the analysis at Mach 4 (inclination methods): every output at every (α, δ_e)
-    point within 001's 1e-2 (measured: 4.7e-5 – 2.9e-3)."""
+    point within 001's 1e-2 (measured: 2.6e-4 – 4.6e-3; 4.7e-5 – 2.9e-3 with the 30 Latin-hypercube
+    vehicles before the infill)."""
     p = _random_vehicles(model, 12, seed=11)
     f = xv_forces(p, [4.0])
     k = model.mach.index(4.0)
@@ -94,16 +97,14 @@ def test_held_out_nmse_at_mach_4(model):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=True,
-    reason="the 30-sample fit: on these 6 vehicles NMSE 4.1e-2, on 48 (the same seed, these 6 first) "
-    "1.01e-2, on the example's 12 held-out 8.5e-3 (examples/trajopt/xv_response_surfaces.py)",
-)
 def test_fig3_lift_at_mach_0_3_held_out_nmse(model):
     """001 Fig. 3's surface: L/q at Mach 0.3, (α, δ_e) = (0, 0), on random vehicles (the panel method).
-    Known to miss: see the xfail reason. With the model's c_w up to 3.2 m (the box before the wing-root
-    trailing edge was kept ahead of the tails, see the example's ``LOWER``) it was 1.75e-2 on these 6 and
-    1.62e-2 on 48."""
+
+    Measured on this model: 3.8e-3 on these 6; on 48 of the same seed (these 6 first) 2.4e-3, on 48 of
+    seed 13 3.3e-3, on 48 of the example's held-out seed 2.7e-3. With 30 Latin-hypercube vehicles and
+    interpolating surfaces (the model before) it was 4.1e-2 on these 6, 1.01e-2, 5.0e-3 and 8.1e-3 on the
+    three 48s, and this test was an expected failure; with the box's c_w up to 3.2 m before that, 1.75e-2
+    on these 6."""
     p = _random_vehicles(model, 6, seed=12)
     f = xv_forces(p, [0.3], ((0.0, 0.0),))
     x = np.column_stack([p, xv_engine_depth(p[:, 1], p[:, 2])])

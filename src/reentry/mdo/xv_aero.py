@@ -5,8 +5,7 @@
 layouts fixed for every sample, :class:`XVMesh`), :func:`xv_screen` (failed solutions out),
 :func:`fit_xv_model` (the 96 surfaces, the engines' depth :func:`xv_engine_depth` a sixth input) and
 :class:`XVAeroModel` (001's quadratic-in-α model of them, smooth in Mach, scaled in l_f, on numbers or
-CasADi symbols, as JSON; :data:`XV_MODEL_FILE`: the one examples/trajopt/xv_response_surfaces.py fitted).
-"""
+CasADi symbols, as JSON; :data:`XV_MODEL_FILE`: the one examples/trajopt/xv_response_surfaces.py fitted)."""
 
 from __future__ import annotations
 
@@ -18,7 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from reentry.errors import InputError
-from reentry.mdo.surrogates import FloatArray, ResponseSurface, fit_surface, is_casadi, mach_basis
+from reentry.mdo.surrogates import SMOOTHING, FloatArray, ResponseSurface, fit_surface, is_casadi, mach_basis
 
 #: 001's response-surface inputs (l_f fixed at 10 m) as hypersonic_xv parameters
 XV_INPUTS = ("fuselage_width_m", "fuselage_height_m", "ramp_angle_deg", "wing_root_chord_m", "wing_sweep_deg")
@@ -230,8 +229,7 @@ def _xv_low_speed(vehicle, family, conditions, pressure, friction, options, layo
     friction_increments` of the vehicle less that of the airframe), in the transonic blend interpolated
     linearly in Mach to the inclination methods' engine increment at 1.2. Union slivers below
     :data:`XV_SLIVER_AREA` of the mean panel area are removed first (they carried C_p of −1e7).
-    ``layout`` with ``airframe_panels``: the panel method on :func:`_xv_airframe` (the increments on the
-    family's meshes)."""
+    ``layout`` with ``airframe_panels``: the panel method on :func:`_xv_airframe` (increments: family's)."""
     from reentry.aero.coefficients import body_axes
     from reentry.aero.inclination import inclination_coefficients
     from reentry.aero.lowspeed import friction_increments
@@ -383,8 +381,7 @@ class XVAeroModel:
     fitted with a sixth input (:data:`XV_ENGINE_DEPTH`, the default of :func:`fit_xv_model`) get it
     from h_f and θ_f by :func:`xv_engine_depth` (a casadi.fmin for symbols: the family's own kink).
 
-    Moments about another point: M_cg/q = M/q + (x_cg − 0.6 l_f) N/q with N/q = L/q cos α + D/q sin α
-    (x aft; :func:`reentry.aero.trim.cm_about`)."""
+    About another point: M_cg/q = M/q + (x_cg − 0.6 l_f) N/q, N/q = L/q cos α + D/q sin α (x aft)."""
 
     mach: tuple[float, ...]
     surfaces: tuple[tuple[tuple[ResponseSurface, ...], ...], ...]  # [output][Mach][(α, δ_e) point]
@@ -546,12 +543,14 @@ def fit_xv_model(
     mach: tuple[float, ...] = XV_MACH,
     notes: str = "",
     engine_depth: bool = True,
+    smoothed_up_to_mach: float | None = None,
     **fit_options,
 ) -> XVAeroModel:
     """The 3 × K × 4 surfaces of :class:`XVAeroModel` through :func:`xv_forces`' ``forces`` at
     ``samples`` (n, 5) in the box [``lower``, ``upper``] (``fit_options``: of :func:`fit_surface`).
     ``engine_depth``: a sixth input, :func:`xv_engine_depth` of each sample (see there). NaN values
-    (:func:`xv_screen`) leave that sample out of that surface."""
+    (:func:`xv_screen`) leave that sample out of that surface. Surfaces at Mach ≤ ``smoothed_up_to_mach``
+    (the panel method's forces scatter) take a ridge from :data:`~reentry.mdo.surrogates.SMOOTHING`."""
     s = np.asarray(samples, float)
     names = XV_INPUTS
     if engine_depth:
@@ -567,10 +566,11 @@ def fit_xv_model(
             raise InputError("forces", f"{key}: need shape {(s.shape[0], len(mach), 4)}, got {f.shape}")
         per = []
         for k in range(len(mach)):
-            row = []
+            smooth = smoothed_up_to_mach is not None and mach[k] <= smoothed_up_to_mach
+            row, options = [], fit_options | ({"smoothing": SMOOTHING} if smooth else {})
             for j in range(4):
                 ok = np.isfinite(f[:, k, j])  # NaN: a sample screened out (xv_screen)
-                row.append(fit_surface(s[ok], f[ok, k, j], lower, upper, names, **fit_options))
+                row.append(fit_surface(s[ok], f[ok, k, j], lower, upper, names, **options))
             per.append(tuple(row))
         surfaces.append(tuple(per))
     return XVAeroModel(
