@@ -8,9 +8,10 @@ previous algorithm (the full system, ``symmetry=False``, and four factorizations
 
 Part 2, every shipped vehicle's default file as ``reentry aero FILE --mach 0.5`` runs it, in a fresh
 process each (target < 10 s, no panel-limit error), wall and CPU seconds, beside the same command with
-Göthert's four interpolation nodes (as before the point query solved Mach 0.5's own β); for the glider
-also the previous algorithm in the same run (the meshes above 12,000 panels were refused by it). Timings
-on a loaded machine are inflated: compare the ratios, and CPU seconds over wall seconds.
+Göthert's four interpolation nodes (as before the point query solved Mach 0.5's own β; with ``--nodes``
+only: 75 of the part's 130 s); for the glider also the previous algorithm in the same run (the meshes
+above 12,000 panels were refused by it). Timings on a loaded machine are inflated: compare the ratios,
+and CPU seconds over wall seconds.
 
 Part 3 (``--split FILE ...``): where the seconds of ``reentry aero FILE --mach 0.5`` go, in a fresh
 process each: imports (with numba's cache loads), influence rows (with the wake's Kutta terms), LU
@@ -21,6 +22,7 @@ Part 3 with ``--beta B`` (degrees, a CLI list such as 0,2): ``reentry aero FILE 
 e.g. the odd part built again after the progress bar's factorizations built the even part alone.
 
 Run: python benchmarks/bench_potential.py [--vehicles-only | --solver-only | --split FILE ... [--beta B]]
+[--nodes]
 """
 
 from __future__ import annotations
@@ -187,8 +189,11 @@ def vehicles_part() -> None:
         rc, wall, cpu, err = _cli(path)
         status = "" if rc == 0 else f"  FAILED rc={rc}: {err}"
         line = f"{path} | {panels} | < {TARGET_S:.0f} s | {wall:.1f} s ({cpu:.1f} CPU-s)"
-        _, wall4, cpu4, _ = _cli(path, nodes=True)
-        line += f" | {wall4:.1f} s ({cpu4:.1f} CPU-s) | {wall4 / wall:.1f}x"
+        if "--nodes" in sys.argv:
+            _, wall4, cpu4, _ = _cli(path, nodes=True)
+            line += f" | {wall4:.1f} s ({cpu4:.1f} CPU-s) | {wall4 / wall:.1f}x"
+        else:
+            line += " | (--nodes) | —"
         if path.endswith("glider.toml"):
             _, wall0, cpu0, _ = _cli(path, previous=True)
             line += f" | previous {wall0:.1f} s ({cpu0:.1f} CPU-s) | {wall0 / wall:.1f}x"
