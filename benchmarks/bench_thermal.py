@@ -122,6 +122,17 @@ def row_conduction(panels: int = 6000) -> None:
     print(f"  baseline solve_banded per panel {t_base:8.1f} CPU-s  (from {len(sub)} panels, scaled)")
     print(f"  ratio                {t_base / best[0]:8.0f}x")
     print(f"  peak surface temperature, compiled vs baseline (fixed flux): max difference {diff:.2e} K")
+    # the same with temperature-dependent tables (LI900's 13 points for k and c_p; HRSI's are constants),
+    # so the property lookups of every cell and step are timed too
+    var = Stack([Layer(material("LI900"), 0.05, 17), Layer(material("aluminium_2024"), 0.004, 3)])
+    solve_conduction(var, t[:3], surface_heat_flux=q0[:3, :2], hot_wall_slope=slope[:3, :2])  # compile
+    c0, w0 = time.process_time(), time.perf_counter()
+    solve_conduction(var, t, surface_heat_flux=q0, hot_wall_slope=slope)
+    c1, w1 = time.process_time() - c0, time.perf_counter() - w0
+    print(
+        f"  the same with LI900's temperature-dependent k, c_p: {c1:.2f} CPU-s ({w1:.2f} s wall; "
+        "not the row's stack)"
+    )
 
 
 def main() -> None:

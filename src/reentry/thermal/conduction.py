@@ -136,7 +136,7 @@ def _lookup(temps, vals, count, j, x):
     return vals[j, i - 1] + w * (vals[j, i] - vals[j, i - 1])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _lookup_near(temps, vals, count, j, x, at, cell):
     """:func:`_lookup` starting from the interval ``at[cell]`` found at the last step (temperatures move
     little per step, so the search is a step or two, not a scan of the table); updates ``at[cell]``.
@@ -157,50 +157,62 @@ def _lookup_near(temps, vals, count, j, x, at, cell):
     return vals[j, i - 1] + w * (vals[j, i] - vals[j, i - 1])
 
 
-@njit(cache=True)
-def _properties(j, temp, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, interface, inner_mode, h_in, k, rc, g,
-                at_k, at_c):  # fmt: skip
+@njit(cache=True, inline="always")
+def _properties(j0, temp, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, interface, inner_mode, h_in, k, rc, g,
+                g_in, at_k, at_c):  # fmt: skip
     """Cell conductivities k, volumetric heat capacities ρc, conductances g between cells (into ``k``,
-    ``rc``, ``g``) at the cells' temperatures; returns the inner face's conductance. ``at_k``, ``at_c``:
-    each cell's table interval of the last step (updated)."""
-    n = temp.shape[0]
+    ``rc``, ``g``, (cell, panel)) at the cells' temperatures, and the inner face's conductance (into
+    ``g_in``), for a block's panels j0 … (the loop over panels innermost: the block's rows are contiguous).
+    ``at_k``, ``at_c``: each cell's table interval of the last step (updated)."""
+    n, m = temp.shape
     for i in range(n):
         lay = layer_of[i]
-        k[i] = _lookup_near(kt, kv, kn, lay, temp[i], at_k, i)
-        rc[i] = dens[lay] * _lookup_near(ct, cv, cn, lay, temp[i], at_c, i)
+        for p in range(m):
+            k[i, p] = _lookup_near(kt, kv, kn, lay, temp[i, p], at_k[i], p)
+            rc[i, p] = dens[lay] * _lookup_near(ct, cv, cn, lay, temp[i, p], at_c[i], p)
     for i in range(n - 1):
-        g[i] = 1.0 / (0.5 * dx[j, i] / k[i] + 0.5 * dx[j, i + 1] / k[i + 1] + interface[i])
-    if inner_mode == 1:
-        return 2.0 * k[n - 1] / dx[j, n - 1]
-    if inner_mode == 2:
-        return 1.0 / (0.5 * dx[j, n - 1] / k[n - 1] + 1.0 / max(h_in, 1e-300))
-    return 0.0
+        for p in range(m):
+            j = j0 + p
+            g[i, p] = 1.0 / (0.5 * dx[j, i] / k[i, p] + 0.5 * dx[j, i + 1] / k[i + 1, p] + interface[i])
+    for p in range(m):
+        j = j0 + p
+        if inner_mode == 1:
+            g_in[p] = 2.0 * k[n - 1, p] / dx[j, n - 1]
+        elif inner_mode == 2:
+            g_in[p] = 1.0 / (0.5 * dx[j, n - 1] / k[n - 1, p] + 1.0 / max(h_in, 1e-300))
+        else:
+            g_in[p] = 0.0
 
 
-@njit(cache=True)
-def _eliminate(j, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta):
+@njit(cache=True, inline="always")
+def _eliminate(j0, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta, b_surf):
     """θ-scheme matrix (θ = 1 backward Euler, θ = 1/2 Crank–Nicolson) eliminated from the inner face
     outwards: new[i] = alpha[i] + beta[i] new[i-1], so the surface cell is a scalar equation and the Newton
-    iterations on σεT⁴ cost O(1) each. Returns the surface cell's diagonal after elimination."""
-    n = cap.shape[0]
+    iterations on σεT⁴ cost O(1) each; the surface cells' diagonals after elimination into ``b_surf``. A
+    block's panels j0 … side by side (arrays (cell, panel), the loop over panels innermost)."""
+    n, m = cap.shape
     for i in range(n):
-        cap[i] = rc[i] * dx[j, i] / dt
-        b[i] = cap[i]
-        a[i] = 0.0
-        c[i] = 0.0
-        if i > 0:
-            a[i] = -theta * g[i - 1]
-            b[i] += theta * g[i - 1]
-        if i < n - 1:
-            c[i] = -theta * g[i]
-            b[i] += theta * g[i]
-    b[n - 1] += theta * g_in
-    inv_m[n - 1] = 1.0 / b[n - 1]
-    beta[n - 1] = -a[n - 1] * inv_m[n - 1]
+        for p in range(m):
+            cap[i, p] = rc[i, p] * dx[j0 + p, i] / dt
+            b[i, p] = cap[i, p]
+            a[i, p] = 0.0
+            c[i, p] = 0.0
+            if i > 0:
+                a[i, p] = -theta * g[i - 1, p]
+                b[i, p] += theta * g[i - 1, p]
+            if i < n - 1:
+                c[i, p] = -theta * g[i, p]
+                b[i, p] += theta * g[i, p]
+    for p in range(m):
+        b[n - 1, p] += theta * g_in[p]
+        inv_m[n - 1, p] = 1.0 / b[n - 1, p]
+        beta[n - 1, p] = -a[n - 1, p] * inv_m[n - 1, p]
     for i in range(n - 2, 0, -1):
-        inv_m[i] = 1.0 / (b[i] + c[i] * beta[i + 1])
-        beta[i] = -a[i] * inv_m[i]
-    return b[0] + c[0] * beta[1] if n > 1 else b[0]
+        for p in range(m):
+            inv_m[i, p] = 1.0 / (b[i, p] + c[i, p] * beta[i + 1, p])
+            beta[i, p] = -a[i, p] * inv_m[i, p]
+    for p in range(m):
+        b_surf[p] = b[0, p] + c[0, p] * beta[1, p] if n > 1 else b[0, p]
 
 
 @njit(cache=True)
@@ -221,7 +233,7 @@ def _rhs_cell(i, p, n, temp, cap, g, g_in, t_in, flux_old, theta):
     return r
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _reduce_to_surface(temp, cap, g, g_in, t_in, flux_old, theta, c, inv_m, alpha, r_surf):
     """The right-hand side and the elimination's α (into ``alpha``) in one pass from the inner face
     outwards, every panel of the block at once (the inner loop over panels carries no dependence); the
@@ -262,7 +274,7 @@ def _reduce_to_surface(temp, cap, g, g_in, t_in, flux_old, theta, c, inv_m, alph
             r_surf[p] = cap[0, p] * temp[0, p] - c[0, p] * alpha[1, p]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _back_substitute(new0, alpha, beta, temp, hottest):
     """new[i] = α[i] + β[i] new[i − 1] from the surface cells inwards, every panel of the block at once,
     written into ``temp``; the hottest new cell temperature of each panel into ``hottest``."""
@@ -276,7 +288,7 @@ def _back_substitute(new0, alpha, beta, temp, hottest):
             hottest[p] = max(hottest[p], temp[i, p])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _surface_nodes(r_surf, b_surf, g_s, theta, q, s_w, flux_bc, sig_eps, t_amb, bound, iterations, new0, t_s):
     """The surface cells' new temperatures (into ``new0``) and the surface temperatures (``t_s``: the
     last ones in, the new ones out) of a block's panels. With a given surface temperature (``flux_bc``
@@ -339,8 +351,7 @@ def _march_block(j0, m, t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, c
     for p in range(m):
         temp[:, p] = t0[j0 + p]
     # k, ρc, the tridiagonal c, elimination α β, capacity, 1/m per cell and panel; a, b scratch
-    k, rc, c, alpha, beta, cap, inv_m = np.empty((7, n, m))
-    a, b = np.empty(n), np.empty(n)
+    k, rc, c, alpha, beta, cap, inv_m, a, b = np.empty((9, n, m))
     g = np.empty((max(n - 1, 1), m))
     at_k = np.ones((n, m), np.int64)  # each cell's table interval at the last step
     at_c = np.ones((n, m), np.int64)
@@ -367,15 +378,12 @@ def _march_block(j0, m, t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, c
         # with constant properties and an unchanged step the matrix, its elimination factors (β, 1/m)
         # and the conductances are those of the last step: only the right-hand side changes
         if not constant or abs(dt - last_dt) > 1e-12 * dt:  # linspace steps differ in the last bits
+            if not constant or last_dt < 0.0:
+                _properties(j0, temp, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, interface, inner_mode, h_in,
+                            k, rc, g, g_in, at_k, at_c)  # fmt: skip
+            _eliminate(j0, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta, b_surf)
             for p in range(m):
-                j = j0 + p
-                if not constant or last_dt < 0.0:
-                    g_in[p] = _properties(j, temp[:, p], dx, layer_of, dens, kt, kv, kn, ct, cv, cn,
-                                          interface, inner_mode, h_in, k[:, p], rc[:, p], g[:, p],
-                                          at_k[:, p], at_c[:, p])  # fmt: skip
-                b_surf[p] = _eliminate(j, dx, rc[:, p], g[:, p], g_in[p], dt, theta, cap[:, p], a, b,
-                                       c[:, p], inv_m[:, p], beta[:, p])  # fmt: skip
-                g_s[p] = 2.0 * k[0, p] / dx[j, 0]
+                g_s[p] = 2.0 * k[0, p] / dx[j0 + p, 0]
             last_dt = dt
         for p in range(m):
             old_back[p] = temp[n - 1, p]
