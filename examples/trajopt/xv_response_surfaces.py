@@ -168,6 +168,8 @@ def main() -> None:
     ap.add_argument("-o", "--output", default=None, help="write the fitted model (JSON) here")
     ap.add_argument("--forces", default=None, help="keep the analysis here (.npz); reused when it exists")
     args = ap.parse_args()
+    if not (3 <= args.initial <= args.samples and args.batch >= 1 and args.candidates >= args.batch):
+        ap.error("need 3 <= --initial <= --samples, --batch >= 1 and --candidates >= --batch")
     meshes = {
         "mesh": XVMesh(args.around, args.wing_resolution),
         "subsonic_mesh": XVMesh(
