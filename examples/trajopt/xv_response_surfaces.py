@@ -35,10 +35,11 @@ nor would it any of the 480 held-out ones.
   0.9 α = 4°, D/q at 0.7 α = 8° and 0.9 α = 4°, 8° and (0, −8°), M/q at 0.7 and 0.9 α = 4°, 8°
   (1.05e-2 – 1.04e-1). The worst on the 48 is D/q at Mach 0.9, α = 8°: 7.1e-2 (2.7e-2 the worst before,
   L/q at 0.7 (0, −8°)).
-- Tried and not shipped (the same 48 held out; Fig. 3's surface on the three 48s; the Mach 4 test of
-  tests/validation): 15 + 3 × 5 infill with the ridge 85–87 of 96, Fig. 3 1.9e-3 – 3.6e-3, but the Mach
-  4 test's 12 vehicles at 1.5e-2 (L/q at (0, −8°)); 20 + one round of 10, 85 of 96 (Mach 1.5–6 45 of 48).
-  The infill seeks the box's edges; 20 starting vehicles keep its interior covered.
+- Tried and not shipped (the same 48 held out; Fig. 3's surface on the three 48s; the worst of the Mach 4
+  test of tests/validation): 15 + 3 × 5 interpolating, 84 of 96, Fig. 3 6.0e-3 – 8.4e-3; 15 + 3 × 5 with
+  the ridge everywhere, 85, 2.5e-3 – 3.6e-3, Mach 4 4.0e-3; 15 + 3 × 5 with the ridge up to Mach 1.1, 87,
+  1.9e-3 – 2.4e-3, but Mach 4 1.5e-2 (M/q at (0, −8°)); 20 + 1 × 10, 85 (Mach 1.5–6: 45 of 48). The
+  infill seeks the box's edges; 20 starting vehicles keep its interior covered.
 - Before, on the family's union mesh (16 around, panel size from the perimeter): 8 of 48 met (D/q
   only), Fig. 3's surface 2.85e-2, α = 4°, 8° L/q and M/q 0.27 – 1.3. Measured causes, at Mach 0.3,
   α = 8°, in 1-D sweeps about the box's centre: the hull's along count (length / panel size) changing
