@@ -164,11 +164,16 @@ def _unit(p: FloatArray, lower: FloatArray, upper: FloatArray, names) -> FloatAr
     return (p - lower) / (upper - lower)
 
 
+def _gaussians(x: FloatArray, centres: FloatArray, epsilon) -> FloatArray:
+    """exp(−Σ_j ε_j² (x_ij − c_kj)²) of unit-box points ``x`` (m, d) and ``centres`` (n, d): (m, n)."""
+    z, zc = x * epsilon, centres * epsilon
+    return np.exp(-np.sum((z[:, None, :] - zc[None, :, :]) ** 2, axis=-1))
+
+
 def _system(x: FloatArray, epsilon) -> tuple[FloatArray, FloatArray]:
     """Eigenvalues and eigenvectors of the Gaussian matrix K of the unit-box samples ``x`` at shape
     parameters ``epsilon``."""
-    z = x * epsilon
-    return np.linalg.eigh(np.exp(-np.sum((z[:, None, :] - z[None, :, :]) ** 2, axis=-1)))
+    return np.linalg.eigh(_gaussians(x, x, epsilon))
 
 
 def _weights(system, y: FloatArray, smoothing: float = 0.0) -> tuple[FloatArray, FloatArray] | None:
@@ -188,7 +193,12 @@ def leave_one_out_error(x: FloatArray, y: FloatArray, epsilon, smoothing: float 
     (``epsilon``: one shape parameter, or one per input; ``x`` in the unit box; ``y`` with the offset
     already taken off; ``smoothing``: the ridge λ); ``inf`` where the system is too ill-conditioned."""
     eps = np.broadcast_to(np.asarray(epsilon, float), (x.shape[1],))
-    out = _weights(_system(x, eps), y, smoothing)
+    return _loo(_system(x, eps), y, smoothing)
+
+
+def _loo(system, y: FloatArray, smoothing: float) -> float:
+    """:func:`leave_one_out_error` on an eigen-``system`` already formed (one per ε, every λ)."""
+    out = _weights(system, y, smoothing)
     return np.inf if out is None else float(np.mean(out[1] ** 2))
 
 
@@ -226,21 +236,17 @@ def fit_surface(
     f0 = float(np.mean(y)) if offset else 0.0
     r = y - f0
 
-    def loo(system, lam) -> float:
-        out = _weights(system, r, lam)
-        return np.inf if out is None else float(np.mean(out[1] ** 2))
-
     grid = []
     for e in epsilons:
         system = _system(x, np.full(lo.size, e))
-        grid += [(loo(system, lam), float(e), float(lam)) for lam in ridge]
+        grid += [(_loo(system, r, lam), float(e), float(lam)) for lam in ridge]
     err, e, lam = min(grid)
     if not np.isfinite(err):
         raise InputError("samples", "no shape parameter gives a solvable RBF system (repeated samples?)")
     eps = np.full(lo.size, e)
     if anisotropic and lo.size > 1 and max(epsilons) > min(epsilons):
         res = minimize(
-            lambda z: loo(_system(x, np.exp(z)), lam), np.log(eps), method="Nelder-Mead",
+            lambda z: _loo(_system(x, np.exp(z)), r, lam), np.log(eps), method="Nelder-Mead",
             bounds=[(np.log(min(epsilons)), np.log(max(epsilons)))] * lo.size,
             options={"maxiter": 100 * lo.size, "xatol": 1e-3, "fatol": 1e-4 * err},
         )  # fmt: skip
@@ -275,10 +281,8 @@ def power_function(surface: ResponseSurface, points: ArrayLike, extra: ArrayLike
     if extra is not None and len(extra):
         e = np.atleast_2d(np.asarray(extra, float))
         c = np.vstack([c, _unit(e, surface.lower, surface.upper, surface.names)])
-    z, zc = x * surface.epsilon, c * surface.epsilon
-    k = np.exp(-np.sum((z[:, None, :] - zc[None, :, :]) ** 2, axis=-1))
     lam, v = _system(c, surface.epsilon)
-    proj = k @ v
+    proj = _gaussians(x, c, surface.epsilon) @ v
     return np.clip(1.0 - np.sum(proj * proj / np.maximum(lam, RCOND * lam[-1]), axis=1), 0.0, 1.0)
 
 

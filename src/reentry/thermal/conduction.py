@@ -185,7 +185,7 @@ def _properties(j0, temp, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, interface,
 
 
 @njit(cache=True, inline="always")
-def _eliminate(j0, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta, b_surf):
+def _eliminate(j0, dx, rc, g, g_in, dt, theta, cap, b, c, inv_m, beta, b_surf):
     """θ-scheme matrix (θ = 1 backward Euler, θ = 1/2 Crank–Nicolson) eliminated from the inner face
     outwards: new[i] = alpha[i] + beta[i] new[i-1], so the surface cell is a scalar equation and the Newton
     iterations on σεT⁴ cost O(1) each; the surface cells' diagonals after elimination into ``b_surf``. A
@@ -195,10 +195,8 @@ def _eliminate(j0, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta, b_surf
         for p in range(m):
             cap[i, p] = rc[i, p] * dx[j0 + p, i] / dt
             b[i, p] = cap[i, p]
-            a[i, p] = 0.0
             c[i, p] = 0.0
             if i > 0:
-                a[i, p] = -theta * g[i - 1, p]
                 b[i, p] += theta * g[i - 1, p]
             if i < n - 1:
                 c[i, p] = -theta * g[i, p]
@@ -206,11 +204,12 @@ def _eliminate(j0, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta, b_surf
     for p in range(m):
         b[n - 1, p] += theta * g_in[p]
         inv_m[n - 1, p] = 1.0 / b[n - 1, p]
-        beta[n - 1, p] = -a[n - 1, p] * inv_m[n - 1, p]
+        # −a_i inv_m with the sub-diagonal a_i = −θ g_(i−1) (0 for the surface cell, whose β is not used)
+        beta[n - 1, p] = theta * g[n - 2, p] * inv_m[n - 1, p] if n > 1 else 0.0
     for i in range(n - 2, 0, -1):
         for p in range(m):
             inv_m[i, p] = 1.0 / (b[i, p] + c[i, p] * beta[i + 1, p])
-            beta[i, p] = -a[i, p] * inv_m[i, p]
+            beta[i, p] = theta * g[i - 1, p] * inv_m[i, p]
     for p in range(m):
         b_surf[p] = b[0, p] + c[0, p] * beta[1, p] if n > 1 else b[0, p]
 
@@ -350,8 +349,8 @@ def _march_block(j0, m, t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, c
     temp = np.empty((n, m))
     for p in range(m):
         temp[:, p] = t0[j0 + p]
-    # k, ρc, the tridiagonal c, elimination α β, capacity, 1/m per cell and panel; a, b scratch
-    k, rc, c, alpha, beta, cap, inv_m, a, b = np.empty((9, n, m))
+    # k, ρc, the tridiagonal c, elimination α β, capacity, 1/m per cell and panel; b scratch (the diagonal)
+    k, rc, c, alpha, beta, cap, inv_m, b = np.empty((8, n, m))
     g = np.empty((max(n - 1, 1), m))
     at_k = np.ones((n, m), np.int64)  # each cell's table interval at the last step
     at_c = np.ones((n, m), np.int64)
@@ -381,7 +380,7 @@ def _march_block(j0, m, t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, c
             if not constant or last_dt < 0.0:
                 _properties(j0, temp, dx, layer_of, dens, kt, kv, kn, ct, cv, cn, interface, inner_mode, h_in,
                             k, rc, g, g_in, at_k, at_c)  # fmt: skip
-            _eliminate(j0, dx, rc, g, g_in, dt, theta, cap, a, b, c, inv_m, beta, b_surf)
+            _eliminate(j0, dx, rc, g, g_in, dt, theta, cap, b, c, inv_m, beta, b_surf)
             for p in range(m):
                 g_s[p] = 2.0 * k[0, p] / dx[j0 + p, 0]
             last_dt = dt
