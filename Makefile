@@ -49,12 +49,16 @@ docs: $(VENV)/.installed-test
 	$(BIN)/mkdocs build --strict -f docs/mkdocs.yml
 
 # every benchmark at its default size, except the fuzz campaign at 2,000 inputs (its 10^5 run takes the
-# better part of an hour: .venv/bin/python benchmarks/bench_fuzz.py)
+# better part of an hour: .venv/bin/python benchmarks/bench_fuzz.py). The compile benchmark first: it
+# compiles the trajectory paths on a cold cache of its own and hands that cache to the others (one numba
+# cache for the whole run, BENCH_CACHE, kept between runs), which would otherwise compile them again
+BENCH_CACHE := .bench-cache/numba
 bench: $(VENV)/.installed
+	$(BIN)/python benchmarks/bench_compile.py --all-only --keep $(BENCH_CACHE) || exit 1
 	for f in benchmarks/bench_*.py; do \
-		case $$f in *bench_fuzz.py) args="--check 2000 --commands 40";; *bench_compile.py) args="--all-only";; \
+		case $$f in *bench_compile.py) continue;; *bench_fuzz.py) args="--check 2000 --commands 40";; \
 			*) args="";; esac; \
-		$(BIN)/python $$f $$args || exit 1; \
+		NUMBA_CACHE_DIR=$(CURDIR)/$(BENCH_CACHE) $(BIN)/python $$f $$args || exit 1; \
 	done
 
 # issue 19: the collocation benchmark beside dymos, which is not a dependency of the project: its own venv,
@@ -74,4 +78,4 @@ bench-dymos: $(DYMOS_VENV)/.installed
 	$(DYMOS_VENV)/bin/python benchmarks/bench_collocation_dymos.py
 
 clean:
-	rm -rf $(VENV) $(DYMOS_VENV) $(OUT) build dist src/*.egg-info .pytest_cache
+	rm -rf $(VENV) $(DYMOS_VENV) $(OUT) build dist src/*.egg-info .pytest_cache .bench-cache

@@ -11,14 +11,17 @@ Paths: ``simulate`` of ``entry_003_guided.toml`` (DOP853, drag tracking) and ``e
 (DOP853, planar schedule); ``fast_simulate`` of the 003 vehicle and law (RK4, recorded); the Monte
 Carlo helper on the compiled batch (prange, 4 runs); the law kernel ``kernels.command`` of the tests.
 
-Run: python benchmarks/bench_compile.py [--paths a,b,...] [--no-warm] [--all-only]
-(``--all-only``: only the last process, every path on one cold cache)
+Run: python benchmarks/bench_compile.py [--paths a,b,...] [--no-warm] [--all-only] [--keep DIR]
+(``--all-only``: only the last process, every path on one cold cache; ``--keep DIR``: that process's
+cache, written cold, copied into DIR afterwards: ``make bench`` runs this benchmark first and the others
+on DIR, so that a clean clone's benchmarks compile the trajectory paths once, here, and not again)
 """
 
 from __future__ import annotations
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -105,6 +108,7 @@ def main() -> None:
     paths = args[args.index("--paths") + 1].split(",") if "--paths" in args else list(PATHS)
     warm = "--no-warm" not in args
     alone = "--all-only" not in args
+    keep = Path(args[args.index("--keep") + 1]) if "--keep" in args else None
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     cores = os.cpu_count()
     print(f"numba compile of the trajectory paths (issue 14); load average {load:.2f} on {cores} cores")
@@ -124,6 +128,9 @@ def main() -> None:
             wall, cpu = sum(v[0] for v in seq.values()), sum(v[1] for v in seq.values())
             parts = ", ".join(f"{k} {v[0]:.1f}" for k, v in seq.items())
             print(f"  all in one process, one cold cache: {wall:.2f} s wall, {cpu:.2f} CPU-s ({parts})")
+            if keep is not None:
+                shutil.copytree(Path(tmp) / "all", keep, dirs_exist_ok=True)
+                print(f"  that cache copied into {keep}")
     if hasattr(os, "getloadavg"):
         print(f"load average at the end {os.getloadavg()[0]:.2f}")
 
