@@ -51,9 +51,10 @@ docs: $(VENV)/.installed-test
 # every benchmark at its default size, except the fuzz campaign at 2,000 inputs (its 10^5 run takes the
 # better part of an hour: .venv/bin/python benchmarks/bench_fuzz.py). The compile benchmark first: it
 # compiles the trajectory paths on a cold cache of its own and hands that cache to the others (one numba
-# cache for the whole run, BENCH_CACHE, kept between runs), which would otherwise compile them again
+# cache for the whole run, BENCH_CACHE, kept between runs), which would otherwise compile them again. With
+# the test extras: bench_collocation reuses the Betts problem of tests/validation (which imports pytest)
 BENCH_CACHE := .bench-cache/numba
-bench: $(VENV)/.installed
+bench: $(VENV)/.installed-test
 	$(BIN)/python benchmarks/bench_compile.py --all-only --keep $(BENCH_CACHE) || exit 1
 	for f in benchmarks/bench_*.py; do \
 		case $$f in *bench_compile.py) continue;; *bench_fuzz.py) args="--check 2000 --commands 40";; \
