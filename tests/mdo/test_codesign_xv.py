@@ -97,29 +97,45 @@ def _numeric(ode, x, u, p):
     return np.asarray(d).ravel(), dict(zip(out, np.asarray(o).ravel(), strict=True))
 
 
-def test_the_fit_keeps_every_analysed_point_the_subsonic_alpha_8_included(models, samples):
-    """fit_surfaces (FIT_VERSION 2) interpolates each sampled vehicle's analysed forces at every Mach and
-    (α, δ_e) point, α = 8° below Mach 1.1 included. Until version 2 those were replaced by the extension
-    of the 0° and 4° points (drag parabolic through them), which misses these samples' analysed α = 8°
-    drag at Mach 0.3 by up to 18 % (median 3.5 %): this test's second half."""
-    from reentry.mdo.xv_aero import xv_engine_depth, xv_screen
+def test_the_fit_keeps_every_analysed_point_interpolated_or_smoothed_by_leave_one_out(models, samples):
+    """fit_surfaces (FIT_VERSION 3) fits each sampled vehicle's analysed forces at every Mach and (α, δ_e)
+    point, α = 8° below Mach 1.1 included: above Mach 1.1 (the inclination methods) every surface
+    interpolates them; up to it (the panel method's scattered forces) a surface interpolates where
+    leave-one-out chose λ = 0, and where it chose a ridge its leave-one-out error is below the
+    interpolating fit's on the same ε grid. Until version 2 the α = 8° points were replaced by the
+    extension of the 0° and 4° points (drag parabolic through them), which misses these samples' analysed
+    α = 8° drag at Mach 0.3 by more than 10 % (18 % here; the ridge-fitted surface 9 %): the second half."""
+    from reentry.mdo.surrogates import fit_surface
+    from reentry.mdo.xv_aero import XV_ENGINE_DEPTH, XV_INPUTS, xv_engine_depth, xv_screen
 
     forces, _ = xv_screen(dict(samples.forces))
     s = np.column_stack([samples.shapes, xv_engine_depth(samples.shapes[:, 1], samples.shapes[:, 2])])
+    smoothed = 0
     for i, key in enumerate(("L/q", "D/q", "M/q")):
         for k, mach in enumerate(samples.mach):
-            if mach > 1.1 + 1e-9:
-                continue
             for j in range(4):
                 ok = np.isfinite(forces[key][:, k, j])
-                fitted = models.aero.surfaces[i][k][j](s[ok])
-                assert fitted == pytest.approx(
-                    forces[key][ok, k, j], rel=1e-6, abs=1e-6 * np.ptp(forces[key])
-                )
+                surface = models.aero.surfaces[i][k][j]
+                if surface.smoothing == 0.0:
+                    assert surface(s[ok]) == pytest.approx(
+                        forces[key][ok, k, j], rel=1e-6, abs=1e-6 * np.ptp(forces[key])
+                    )
+                    continue
+                assert mach <= xv.SMOOTHED_UP_TO_MACH
+                smoothed += 1
+                interpolating = fit_surface(
+                    s[ok], forces[key][ok, k, j], surface.lower, surface.upper, (*XV_INPUTS, XV_ENGINE_DEPTH),
+                    anisotropic=False,
+                )  # fmt: skip
+                assert surface.loo_error < interpolating.loo_error
+    assert 0 < smoothed < 48  # of the 48 surfaces up to Mach 1.1
     d = forces["D/q"][:, 0]  # Mach 0.3
     extended = d[:, 0] + 4.0 * (d[:, 1] - d[:, 0])
     ok = np.isfinite(d[:, 2])
-    assert np.max(np.abs(extended[ok] / d[ok, 2] - 1.0)) > 0.1
+    fitted = models.aero.surfaces[1][0][2](s[ok])
+    miss = np.max(np.abs(extended[ok] / d[ok, 2] - 1.0))
+    assert miss > 0.1
+    assert np.max(np.abs(fitted / d[ok, 2] - 1.0)) < miss
 
 
 def test_the_phase_dynamics_are_the_simulators_equations(models):

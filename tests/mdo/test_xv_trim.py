@@ -13,7 +13,10 @@ from reentry.mdo.collocation.result import CollocationResult, NLPSize, PhaseSolu
 from reentry.mdo.collocation.xv_trim import STABILITY_TOLERANCE, trim_check, trim_summary
 
 MACH = np.array([0.3, 0.6, 0.9, 1.5, 3.0, 5.0, 5.0, 0.4])
-ALPHA = np.radians([2.0, 6.0, 9.0, 1.0, 4.0, 8.0, 0.5, 10.0])
+#: the stand-in flight's nodes; the last one's α was 10° until xv_surfaces.FIT_VERSION 3: on the ridge-fitted
+#: test surfaces that node trims with ±57° of elevon only up to 0.55 l_f, short of the Mach 5 α 8° node's
+#: 0.56, so that no c.g. trimmed all eight and the summary's window (last test but one) was not exercised
+ALPHA = np.radians([2.0, 6.0, 9.0, 1.0, 4.0, 8.0, 0.5, 8.0])
 
 
 def _flight(p, mass):
@@ -137,6 +140,8 @@ def test_the_codesign_reports_the_check_of_its_last_converged_flight_on_its_page
     s = {"message": "no solution", "parameters": {}, "masses_kg": {}, "reintegration": [], "phases": {},
          "trim": trim}  # fmt: skip
     page = _html(tmp_path / "r.html", "xv", _flat(s), []).read_text()
-    assert "Trim and stability along step design" in page and "trims 2 of 8 nodes" in page
+    (c,) = trim_check(flight, xv.XVStudy(), models)
+    assert 0 < c.trimmed.sum() < MACH.size
+    assert "Trim and stability along step design" in page and f"trims {c.trimmed.sum()} of 8 nodes" in page
     assert _trim(xv.XVStudy(trim=False, stability=False), models, flight, steps) is None
     assert _trim(xv.XVStudy(), models, None, steps) is None

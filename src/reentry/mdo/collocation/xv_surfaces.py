@@ -115,8 +115,16 @@ SURFACES_VERSION = 7
 #: Since the one airframe layout and the jump cut the points are sound (L/q 3.1–5.5 m² at Mach 0.3 over
 #: the study's 25 vehicles, |L₈ − 2L₄ + L₀| at most 0.09 m²), and the extension is the larger error: 5-fold
 #: held-out NMSE against the analysed α = 8° values, fitted / extended, D/q 2.5e-2 / 1.6e-1 (Mach 0.3),
-#: 8.2e-2 / 7.5e-1 (0.9); M/q 1.5e-2 / 3.2e-2 (0.3), 4.3e-2 / 7.0e-1 (1.1).
-FIT_VERSION = 2
+#: 8.2e-2 / 7.5e-1 (0.9); M/q 1.5e-2 / 3.2e-2 (0.3), 4.3e-2 / 7.0e-1 (1.1). 3: the surfaces up to Mach 1.1
+#: take a ridge chosen by leave-one-out (:data:`SMOOTHED_UP_TO_MACH`).
+FIT_VERSION = 3
+#: the surfaces up to this Mach number (the subsonic panel method's, whose forces scatter between nearby
+#: vehicles) are fitted with a ridge λ from :data:`~reentry.mdo.surrogates.SMOOTHING`, chosen by leave-one-out
+#: with ε (λ = 0 among them: interpolation where it predicts best); the inclination methods' interpolate.
+#: On 20 random vehicles of the design box against the study's 25 (L/q, D/q, M/q at Mach 0.3 and 0.9, 001's
+#: four (α, δ_e) points): held-out NMSE median 9.6e-3 → 6.2e-3, worst 4.0e-2 → 2.7e-2, 13 → 16 of the 24
+#: within 1e-2. As the shipped XV model's (examples/trajopt/xv_response_surfaces.py)
+SMOOTHED_UP_TO_MACH = 1.1
 #: Mach numbers of the study's surfaces: 001 Table 2's eight and four more between 1.1 and 3. Through 001's
 #: eight alone the cubic spline over Mach overshoots in the 1.1-3 gap, after the transonic peak of the
 #: blend (L/q 7.4 m² at Mach 1.5 against 5.8 at 1.1 and 1.6 at 3 for Table 3's vehicle at α 4°; D/q 1.42
@@ -186,12 +194,15 @@ def fit_surfaces(samples: SurfaceSamples):
     surfaces only from 9.6e-3 to 7.7e-3 (15 of 24 within 1e-2 against 13), and on the tests' 10 vehicles
     the simulated guess's 2 s RK4 steps over its first 100 s then missed an adaptive integration's speed
     by 4.2e-4 of it, against 1.3e-5. Every sampled point is fitted as analysed, α = 8° below Mach 1.1
-    included (see :data:`FIT_VERSION`)."""
+    included (see :data:`FIT_VERSION`), with a ridge up to :data:`SMOOTHED_UP_TO_MACH`."""
     from reentry.mdo.xv_aero import fit_xv_model, xv_screen
 
     forces, _ = xv_screen(dict(samples.forces))  # the panel method's gross failures left out per surface
     forces = {k: np.array(v, float) for k, v in forces.items()}
-    aero = fit_xv_model(samples.shapes, forces, SAMPLE_LOWER, SAMPLE_UPPER, samples.mach, anisotropic=False)
+    aero = fit_xv_model(
+        samples.shapes, forces, SAMPLE_LOWER, SAMPLE_UPPER, samples.mach, anisotropic=False,
+        smoothed_up_to_mach=SMOOTHED_UP_TO_MACH,
+    )  # fmt: skip
     geometry = GeometryModel.fit(samples.shapes, samples.geometry)
     return aero, geometry
 
