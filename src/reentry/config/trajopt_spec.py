@@ -108,7 +108,11 @@ class CodesignSpec(_Refined):
     length_min_m: float = Field(9.0, ge=8.0, le=16.0, description="fuselage length l_f bounds [m]")
     length_max_m: float = Field(16.0, ge=8.0, le=16.0)
     heading_deg: float = Field(90.0, ge=0.0, lt=360.0, description="initial azimuth [deg]")
-    surface_samples: int = Field(25, ge=8, le=200, description="vehicles sampled for the surfaces")
+    # 30, 001's upper end: of the 24 Mach 0.3/0.9 surfaces (ridge-fitted, xv_surfaces.SMOOTHED_UP_TO_MACH),
+    # within held-out NMSE 1e-2 on 20 random vehicles of the design box: 17 with the 25 samples of seed 3,
+    # 20 with 30, the vehicles analysed as the study samples them; with the family's default intake, 25
+    # samples (seeds 3, 4, 5) 16, 12, 9 and 30 (seeds 3, 4) 19, 17
+    surface_samples: int = Field(30, ge=8, le=200, description="vehicles sampled for the surfaces")
     surface_seed: int = Field(3, ge=0, description="Latin-hypercube seed of the samples")
     surfaces_file: str = Field(
         "hypersonic_xv_surfaces.json", min_length=1, description="relative to the case file"

@@ -121,9 +121,11 @@ FIT_VERSION = 3
 #: the surfaces up to this Mach number (the subsonic panel method's, whose forces scatter between nearby
 #: vehicles) are fitted with a ridge λ from :data:`~reentry.mdo.surrogates.SMOOTHING`, chosen by leave-one-out
 #: with ε (λ = 0 among them: interpolation where it predicts best); the inclination methods' interpolate.
-#: On 20 random vehicles of the design box against the study's 25 (L/q, D/q, M/q at Mach 0.3 and 0.9, 001's
-#: four (α, δ_e) points): held-out NMSE median 9.6e-3 → 6.2e-3, worst 4.0e-2 → 2.7e-2, 13 → 16 of the 24
-#: within 1e-2. As the shipped XV model's (examples/trajopt/xv_response_surfaces.py)
+#: Held-out NMSE of the 24 Mach 0.3 and 0.9 surfaces (L/q, D/q, M/q at 001's four (α, δ_e) points) on 20
+#: random vehicles of the design box, analysed as the study samples them (the intake of 001's Table 3),
+#: interpolating → ridge: the study's 25 samples (its count until then) median 8.8e-3 → 5.8e-3, worst
+#: 4.0e-2 → 2.7e-2, 16 → 17 within 1e-2; its 30 now, 7.3e-3 → 5.2e-3, 9.7e-2 → 3.9e-2, 14 → 20. As the
+#: shipped XV model's (examples/trajopt/xv_response_surfaces.py)
 SMOOTHED_UP_TO_MACH = 1.1
 #: Mach numbers of the study's surfaces: 001 Table 2's eight and four more between 1.1 and 3. Through 001's
 #: eight alone the cubic spline over Mach overshoots in the 1.1-3 gap, after the transonic peak of the
