@@ -1,0 +1,44 @@
+"""The co-design's own response surfaces against 001 §II.D's criterion (Fig. 3: normalized mean-square
+error below 1e-2 on inputs the surfaces were not fitted on), on the study file's samples: its 30
+Latin-hypercube vehicles sampled and fitted as ``reentry trajopt`` does (reentry.cases.codesign), then 20
+random vehicles of the design box analysed the same way at Mach 0.3 and 0.9 (the panel method's regime,
+where the surfaces take a ridge chosen by leave-one-out: xv_surfaces.SMOOTHED_UP_TO_MACH).
+
+Measured when the study moved to 30 samples and the ridge: 20 of the 24 surfaces (L/q, D/q, M/q at 001's
+four (α, δ_e) points, two Mach numbers) within 1e-2, median 5.2e-3. The previous configurations, on the same
+held-out vehicles: 25 samples interpolating 16 (median 8.8e-3), 25 with the ridge 17, 30 interpolating
+14. The test asserts the median below 1e-2 and at least 18 of the 24, more than any of those reached.
+Slow: about 4 minutes (30 vehicles at the study's 12 Mach numbers, 20 at two).
+"""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from reentry.cases import codesign
+from reentry.cli.common import load
+from reentry.mdo.collocation import xv
+from reentry.mdo.surrogates import nmse
+from reentry.mdo.xv_aero import XV_OUTPUTS, xv_engine_depth, xv_forces
+
+STUDY = Path(__file__).resolve().parents[2] / "examples" / "studies" / "hypersonic_xv.toml"
+
+
+@pytest.mark.slow
+def test_the_studys_subsonic_surfaces_on_held_out_vehicles():
+    spec = load(STUDY).codesign
+    assert spec.surface_samples == 30
+    fixed = codesign._fixed(spec)
+    samples = xv.sample_surfaces(codesign._surface_inputs(spec), spec.engine_count, fixed)
+    aero, _ = xv.fit_surfaces(samples)
+    test = np.random.default_rng(4).uniform(xv.SHAPE_LOWER, xv.SHAPE_UPPER, (20, 5))
+    held = xv_forces(test, (0.3, 0.9), fixed=fixed)
+    six = np.column_stack([test, xv_engine_depth(test[:, 1], test[:, 2])])
+    errors = np.array([
+        nmse(aero.surfaces[i][samples.mach.index(mach)][j](six), held[key][:, k, j])
+        for i, key in enumerate(XV_OUTPUTS) for k, mach in enumerate((0.3, 0.9)) for j in range(4)
+    ])  # fmt: skip
+    assert np.all(np.isfinite(errors))
+    assert np.median(errors) < 1e-2
+    assert (errors < 1e-2).sum() >= 18
