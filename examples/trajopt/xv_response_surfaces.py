@@ -83,6 +83,7 @@ from reentry.mdo.xv_aero import (
     XV_MACH,
     XV_MODEL_MACH,
     XV_OUTPUTS,
+    XV_SMOOTHED_UP_TO_MACH,
     XV_SUBSONIC_MESH,
     XVMesh,
     fit_xv_model,
@@ -112,16 +113,10 @@ def model_surface_at(rs, p):
     return rs(np.column_stack([p, xv_engine_depth(p[:, 1], p[:, 2])]))
 
 
-#: the panel method's regime (Mach 0.3–1.1, the transonic blend included): its forces scatter between
-#: nearby vehicles (see the box's note above), so these surfaces take the ridge chosen by leave-one-out
-#: (SMOOTHING); the inclination methods' (Mach 1.5–6) are smooth and interpolated
-SMOOTHED_UP_TO_MACH = 1.1
-
-
 def fit_model(train, forces, args, notes: str = ""):
-    """The model's surfaces: ridge-smoothed up to :data:`SMOOTHED_UP_TO_MACH` (not with
+    """The model's surfaces: ridge-smoothed up to :data:`XV_SMOOTHED_UP_TO_MACH` (not with
     ``--no-smoothing``), interpolating above."""
-    smooth = None if args.no_smoothing else SMOOTHED_UP_TO_MACH
+    smooth = None if args.no_smoothing else XV_SMOOTHED_UP_TO_MACH
     return fit_xv_model(train, forces, LOWER, UPPER, MACH, notes=notes, smoothed_up_to_mach=smooth)
 
 
@@ -201,7 +196,7 @@ def main() -> None:
         + (
             "interpolating"
             if args.no_smoothing
-            else f"ridge by leave-one-out up to Mach {SMOOTHED_UP_TO_MACH}"
+            else f"ridge by leave-one-out up to Mach {XV_SMOOTHED_UP_TO_MACH}"
         )
     )
     f_train, screened = xv_screen(f_train)

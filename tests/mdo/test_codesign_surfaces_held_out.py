@@ -26,17 +26,18 @@ STUDY = Path(__file__).resolve().parents[2] / "examples" / "studies" / "hyperson
 
 
 @pytest.mark.slow
-def test_the_studys_subsonic_surfaces_on_held_out_vehicles():
-    spec = load(STUDY).codesign
+def test_the_studys_subsonic_surfaces_on_held_out_vehicles(tmp_path):
+    case = load(STUDY)
+    spec = case.codesign
     assert spec.surface_samples == 30
-    fixed = codesign._fixed(spec)
-    samples = xv.sample_surfaces(codesign._surface_inputs(spec), spec.engine_count, fixed)
-    aero, _ = xv.fit_surfaces(samples)
+    # the study's own models, its surfaces file written under tmp_path (as trajopt writes it beside the case)
+    aero = codesign.models_of(case, tmp_path, str(STUDY)).aero
+    assert (tmp_path / spec.surfaces_file).is_file()
     test = np.random.default_rng(4).uniform(xv.SHAPE_LOWER, xv.SHAPE_UPPER, (20, 5))
-    held = xv_forces(test, (0.3, 0.9), fixed=fixed)
+    held = xv_forces(test, (0.3, 0.9), fixed=codesign._fixed(spec))
     six = np.column_stack([test, xv_engine_depth(test[:, 1], test[:, 2])])
     errors = np.array([
-        nmse(aero.surfaces[i][samples.mach.index(mach)][j](six), held[key][:, k, j])
+        nmse(aero.surfaces[i][aero.mach.index(mach)][j](six), held[key][:, k, j])
         for i, key in enumerate(XV_OUTPUTS) for k, mach in enumerate((0.3, 0.9)) for j in range(4)
     ])  # fmt: skip
     assert np.all(np.isfinite(errors))

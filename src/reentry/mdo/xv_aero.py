@@ -1,6 +1,5 @@
 """The response surfaces of seed 001's hypersonic experimental vehicle (Tsuchiya, Takenaka & Taguchi,
-§II.C–D, Table 2), built on the Gaussian RBF surfaces of :mod:`reentry.mdo.surrogates`.
-
+§II.C–D, Table 2), built on the Gaussian RBF surfaces of :mod:`reentry.mdo.surrogates`:
 :func:`xv_forces` (the analysis at 001 Table 2's points, every regime, skin friction included, on panel
 layouts fixed for every sample, :class:`XVMesh`), :func:`xv_screen` (failed solutions out),
 :func:`fit_xv_model` (the 96 surfaces, the engines' depth :func:`xv_engine_depth` a sixth input) and
@@ -9,6 +8,7 @@ CasADi symbols, as JSON; :data:`XV_MODEL_FILE`: the one examples/trajopt/xv_resp
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -33,6 +33,9 @@ XV_LENGTH_M = 10.0
 XV_DYNAMIC_PRESSURE_PA = 50e3
 #: the surfaces' outputs: force / q [m²] and pitching moment / q [m³]
 XV_OUTPUTS = ("L/q", "D/q", "M/q")
+#: the surfaces up to this Mach number (the panel method's, whose forces scatter between nearby vehicles)
+#: take a ridge by leave-one-out (``fit_xv_model(smoothed_up_to_mach=...)``: the shipped and co-design's)
+XV_SMOOTHED_UP_TO_MACH = 1.1
 
 
 def xv_reference_altitude(mach: ArrayLike, dynamic_pressure: float = XV_DYNAMIC_PRESSURE_PA) -> FloatArray:
@@ -519,15 +522,11 @@ class XVAeroModel:
 
     def save(self, path) -> None:
         """Write the model as JSON (centres, weights, widths, offsets, bounds, Mach grid)."""
-        import json
-
         Path(path).write_text(json.dumps(self.to_dict()))
 
     @classmethod
     def load(cls, path=XV_MODEL_FILE) -> XVAeroModel:
         """The model :meth:`save` wrote (default: the one shipped, :data:`XV_MODEL_FILE`)."""
-        import json
-
         try:
             data = json.loads(Path(path).read_text())
         except (OSError, ValueError) as exc:
@@ -550,7 +549,7 @@ def fit_xv_model(
     ``samples`` (n, 5) in the box [``lower``, ``upper``] (``fit_options``: of :func:`fit_surface`).
     ``engine_depth``: a sixth input, :func:`xv_engine_depth` of each sample (see there). NaN values
     (:func:`xv_screen`) leave that sample out of that surface. Surfaces at Mach ≤ ``smoothed_up_to_mach``
-    (the panel method's forces scatter) take a ridge from :data:`~reentry.mdo.surrogates.SMOOTHING`."""
+    (:data:`XV_SMOOTHED_UP_TO_MACH`) take a ridge from :data:`~reentry.mdo.surrogates.SMOOTHING`."""
     s = np.asarray(samples, float)
     names = XV_INPUTS
     if engine_depth:

@@ -15,7 +15,7 @@ import numpy as np
 
 from reentry.errors import InputError
 from reentry.mdo.surrogates import fit_surface
-from reentry.mdo.xv_aero import XV_INPUTS
+from reentry.mdo.xv_aero import XV_INPUTS, XV_SMOOTHED_UP_TO_MACH
 
 #: the shape box at l_f = 10 m that the response surfaces are sampled on (XV_INPUTS order, degrees). c_w up
 #: to 2.85 m, so that every sampled wing's root trailing edge (0.6 l_f + c_w) stays ahead of the tails'
@@ -24,7 +24,8 @@ from reentry.mdo.xv_aero import XV_INPUTS
 #: 3.4 m (sampled to 3.55) the surfaces' held-out NMSE at Mach 0.3 and 0.9 (L/q, D/q, M/q at 001's four
 #: (α, δ_e) points, 20 random vehicles of the box) had a median of 3.3e-2 and reached 0.21, 5 of the 24
 #: within 1e-2; on the vehicles with c_w > 2.95 m the root-mean-square errors at α 0-8° were 1.9-2.9
-#: times those below it for M/q, 0.8-1.9 times for L/q. Now 9.6e-3, at most 4.0e-2, 13 of 24. 001's four
+#: times those below it for M/q, 0.8-1.9 times for L/q. Now 9.6e-3, at most 4.0e-2, 13 of 24 (those figures:
+#: 25 samples, interpolating, the family's default intake; SMOOTHED_UP_TO_MACH has today's). 001's four
 #: optima scale to c_w 2.50 m.
 SHAPE_LOWER = (1.4, 0.30, 2.0, 2.4, 45.0)
 SHAPE_UPPER = (2.2, 0.48, 5.0, 2.85, 60.0)
@@ -124,9 +125,9 @@ FIT_VERSION = 3
 #: Held-out NMSE of the 24 Mach 0.3 and 0.9 surfaces (L/q, D/q, M/q at 001's four (α, δ_e) points) on 20
 #: random vehicles of the design box, analysed as the study samples them (the intake of 001's Table 3),
 #: interpolating → ridge: the study's 25 samples (its count until then) median 8.8e-3 → 5.8e-3, worst
-#: 4.0e-2 → 2.7e-2, 16 → 17 within 1e-2; its 30 now, 7.3e-3 → 5.2e-3, 9.7e-2 → 3.9e-2, 14 → 20. As the
-#: shipped XV model's (examples/trajopt/xv_response_surfaces.py)
-SMOOTHED_UP_TO_MACH = 1.1
+#: 4.0e-2 → 2.7e-2, 16 → 17 within 1e-2; its 30 now, 7.3e-3 → 5.2e-3, 9.7e-2 → 3.9e-2, 14 → 20. The shipped
+#: XV model's value (examples/trajopt/xv_response_surfaces.py), one constant for both
+SMOOTHED_UP_TO_MACH = XV_SMOOTHED_UP_TO_MACH
 #: Mach numbers of the study's surfaces: 001 Table 2's eight and four more between 1.1 and 3. Through 001's
 #: eight alone the cubic spline over Mach overshoots in the 1.1-3 gap, after the transonic peak of the
 #: blend (L/q 7.4 m² at Mach 1.5 against 5.8 at 1.1 and 1.6 at 3 for Table 3's vehicle at α 4°; D/q 1.42
