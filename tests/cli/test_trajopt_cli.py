@@ -171,15 +171,17 @@ def test_codesign_models_load_the_surfaces_file_and_need_no_entry_state(tmp_path
     from reentry.mdo.collocation import xv
 
     data = json.loads((ROOT / "tests" / "mdo" / "data" / "xv_surface_samples.json").read_text())
-    # the test data's vehicles have the family's engine station, 0.3 (the key names it, as the case does)
+    # the test data's vehicles have the family's engine station, 0.3, and wing, 0.6 l_f with taper 0.25
+    # (the key names them, as the case does)
     data["key"] = {"samples": 10, "seed": 5, "engines": 2, "mesh": {}, "version": xv.SURFACES_VERSION,
-                   "engine_station": 0.3, "depth_ratio": 1.0}  # fmt: skip
+                   "engine_station": 0.3, "depth_ratio": 1.0,
+                   "wing_station": 0.6, "wing_taper": 0.25}  # fmt: skip
     (tmp_path / "s.json").write_text(json.dumps(data))
     text = XV.read_text()
-    drop = ("surface_samples", "surfaces_file", "engine_station")
+    drop = ("surface_samples", "surfaces_file", "engine_station", "wing_station", "wing_taper")
     keep = [ln for ln in text.splitlines() if not ln.startswith(drop)]
     extra = '[codesign]\nsurface_samples = 10\nsurface_seed = 5\nsurfaces_file = "s.json"'
-    extra += "\nengine_station = 0.3"
+    extra += "\nengine_station = 0.3\nwing_station = 0.6\nwing_taper = 0.25"
     (tmp_path / "xv.toml").write_text("\n".join(keep).replace("[codesign]", extra) + "\n")
     case = load(tmp_path / "xv.toml")
     models = models_of(case, tmp_path, "xv.toml")

@@ -3,6 +3,7 @@ is built from, checked against the numeric models they stand for."""
 
 import math
 from dataclasses import replace
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -11,6 +12,8 @@ import pytest
 from reentry.errors import InputError
 from reentry.mdo.collocation import xv, xv_solve
 from reentry.mdo.surrogates import latin_hypercube
+
+STUDY_FILE = Path(__file__).resolve().parents[2] / "examples" / "studies" / "hypersonic_xv.toml"
 
 #: 001 Tables 3-4: (total intake area [m²], engines, PCTJ mass [kg])
 TSUCHIYA_ENGINES = [(0.393, 2, 1751.0), (0.528, 4, 2647.0), (0.475, 2, 2010.0), (0.609, 4, 2926.0)]
@@ -334,6 +337,37 @@ def test_the_fuselage_depth_ratio_reaches_the_mass_model_and_the_sampled_hulls(m
     assert np.all((v29 / v1 > 2.5) & (v29 / v1 < 2.9))  # 2.62-2.68 measured: the ramp and nose take a share
     with pytest.raises(ValueError, match="fuselage_depth_ratio"):
         CodesignSpec(fuselage_depth_ratio=0.5)
+
+
+def test_the_wing_station_and_taper_reach_the_sampled_vehicles_and_the_mass_model(models):
+    """``[codesign] wing_station`` and ``wing_taper`` (the family's, not given by 001) are the family's
+    parameters in the sampled vehicles (the wing's centroid moves with the station, by the root's shift)
+    and in the mass model (HASA's wing relation takes the taper, and the exposed area grows with it as
+    b (c_r + c_t)), and they are part of the key the surfaces file is reused by."""
+    from reentry.cases.codesign import _surfaces_key, study_of
+    from reentry.config import load_case
+    from reentry.config.trajopt_spec import CodesignSpec
+
+    p = {**xv.TABLE3_TWO_ENGINE, "max_load_factor": 3.0, "max_thrust": 45e3}
+    slim, _ = xv.masses(xv.XVStudy(fixed={"wing_taper": 0.25}), models, p, np)
+    full, _ = xv.masses(xv.XVStudy(fixed={"wing_taper": 0.6}), models, p, np)
+    assert float(full["wing"]) > 1.1 * float(slim["wing"])  # 1.6 / 1.25 of the area
+    assert float(full["fuselage"]) == float(slim["fuselage"])
+
+    shapes = latin_hypercube(2, xv.SAMPLE_LOWER, xv.SAMPLE_UPPER, seed=2)
+    fixed = {"engine_intake_area_m2": 0.393 * (10 / 11.97) ** 2 / 2}
+    x_wing = xv.GEOMETRY_OUTPUTS.index("x_wing")
+    aft = xv.geometry_samples(shapes, 2, {**fixed, "wing_station": 0.6})[:, x_wing]
+    ahead = xv.geometry_samples(shapes, 2, {**fixed, "wing_station": 0.56})[:, x_wing]
+    assert np.all(np.abs(aft - ahead - 0.4) < 0.01)  # the root's 0.04 l_f at 10 m (measured 0.401)
+
+    spec = CodesignSpec(wing_station=0.56, wing_taper=0.6)
+    assert _surfaces_key(spec) != _surfaces_key(CodesignSpec())
+    case = load_case(STUDY_FILE)
+    assert study_of(case).fixed["wing_taper"] == case.codesign.wing_taper
+    for name, bad in (("wing_station", 0.3), ("wing_taper", 0.9)):
+        with pytest.raises(ValueError, match=name):
+            CodesignSpec(**{name: bad})
 
 
 class _Solver:

@@ -64,8 +64,18 @@ def study_of(case: CaseFile) -> xv.XVStudy:
         approach_floor=s.approach_altitude_min_m,
         length=(s.length_min_m, s.length_max_m),
         intervals=(s.intervals, s.intervals),
-        fixed={"engine_station": s.engine_station, "fuselage_depth_ratio": s.fuselage_depth_ratio},
+        fixed=family_fixed(s),
     )
+
+
+#: the ``[codesign]`` entries that are family parameters held fixed in the sampled vehicles and the mass
+#: model (001 gives none of them; see their descriptions in :class:`reentry.config.trajopt_spec.CodesignSpec`)
+FAMILY_FIXED = ("engine_station", "fuselage_depth_ratio", "wing_station", "wing_taper")
+
+
+def family_fixed(spec) -> dict:
+    """The family parameters the ``[codesign]`` table ``spec`` holds fixed (:data:`FAMILY_FIXED`)."""
+    return {k: getattr(spec, k) for k in FAMILY_FIXED}
 
 
 #: mesh of the sampled vehicles: the family's default (0.1 m panels, 12 per wing chord). On 0.2 m panels
@@ -87,8 +97,7 @@ def _fixed(spec) -> dict:
     at 11.97 m, scaled by similarity: the surfaces do not take A_PCTJ, as 001's do not)."""
     per_engine = 0.393 * (10.0 / 11.97) ** 2 / spec.engine_count
     return {**SURFACE_MESH, "engine_count": spec.engine_count, "engine_intake_area_m2": per_engine,
-            "engine_station": spec.engine_station,
-            "fuselage_depth_ratio": spec.fuselage_depth_ratio}  # fmt: skip
+            **family_fixed(spec)}  # fmt: skip
 
 
 #: the highest altitude the study's flight may reach [m] (the NLP's bound is 40 km); the atmosphere must
@@ -126,7 +135,8 @@ def _surfaces_key(spec) -> dict:
     sampled anew)."""
     return {"samples": spec.surface_samples, "seed": spec.surface_seed, "engines": spec.engine_count,
             "mesh": SURFACE_MESH, "version": xv.SURFACES_VERSION,
-            "engine_station": spec.engine_station, "depth_ratio": spec.fuselage_depth_ratio}  # fmt: skip
+            "engine_station": spec.engine_station, "depth_ratio": spec.fuselage_depth_ratio,
+            "wing_station": spec.wing_station, "wing_taper": spec.wing_taper}  # fmt: skip
 
 
 def mesh_masses(study: xv.XVStudy, parameters: dict) -> dict:

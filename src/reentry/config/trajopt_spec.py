@@ -138,6 +138,24 @@ class CodesignSpec(_Refined):
         ),
     )
 
+    wing_station: float = Field(
+        0.6,
+        ge=0.45,
+        le=0.7,
+        description=(
+            "the wing root's leading edge x / l_f (the family's parameter, not given by 001), in the sampled "
+            "vehicles and the mass model"
+        ),
+    )
+    wing_taper: float = Field(
+        0.25,
+        ge=0.15,
+        le=0.6,
+        description=(
+            "the wing's tip chord / root chord (the family's parameter, not given by 001; its elevons are "
+            "25 % of the tip chord), in the sampled vehicles and the mass model"
+        ),
+    )
     fuselage_depth_ratio: float = Field(
         1.0,
         ge=1.0,
