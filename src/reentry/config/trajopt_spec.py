@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+import dataclasses
+from typing import Annotated, Any, Literal
 
 from pydantic import Field, model_validator
 
 from reentry.config.base import _Model
+from reentry.geometry.families.hypersonic_xv import HypersonicXVParameters
 
 
 class _Refined(_Model):
@@ -76,6 +78,16 @@ class TrajoptSpec(_Refined):
     )
 
 
+def _family_field(name: str, description: str) -> Any:
+    """A ``[codesign]`` entry that is the hypersonic_xv family's parameter ``name``: its default and bounds
+    (read from the family, so that they are written once)."""
+    (f,) = [f for f in dataclasses.fields(HypersonicXVParameters) if f.name == name]
+    bounds = {k: v for k, v in f.metadata.items() if k in ("gt", "ge", "lt", "le") and v is not None}
+    doc = f"the hypersonic_xv family's {f.metadata['doc']} ({description})"
+    doc += ", in the sampled vehicles and the mass model"
+    return Field(f.default, **bounds, description=doc)
+
+
 class CodesignSpec(_Refined):
     """``[codesign]``: seed 001's simultaneous design of the hypersonic experimental vehicle and its
     two-phase flight (take-off and acceleration to Mach ``final_mach``, return to the take-off point) for
@@ -138,24 +150,8 @@ class CodesignSpec(_Refined):
         ),
     )
 
-    wing_station: float = Field(
-        0.6,
-        ge=0.45,
-        le=0.7,
-        description=(
-            "the wing root's leading edge x / l_f (the family's parameter, not given by 001), in the sampled "
-            "vehicles and the mass model"
-        ),
-    )
-    wing_taper: float = Field(
-        0.25,
-        ge=0.15,
-        le=0.6,
-        description=(
-            "the wing's tip chord / root chord (the family's parameter, not given by 001; its elevons are "
-            "25 % of the tip chord), in the sampled vehicles and the mass model"
-        ),
-    )
+    wing_station: float = _family_field("wing_station", "not given by 001")
+    wing_taper: float = _family_field("wing_taper", "not given by 001; its elevons are 25 % of the tip chord")
     fuselage_depth_ratio: float = Field(
         1.0,
         ge=1.0,
