@@ -90,7 +90,9 @@ def _tabulated_sums(basis, start, end, table, m0, m1, index, weight, acc):
             sums[3, m] += cp * b3
             sums[4, m] += cp * b4
             sums[5, m] += cp * b5
-    acc[:, m0:m1] = sums
+    for r in range(6):  # a loop, not acc[:, m0:m1] = sums: numba compiles a slice assignment's shape
+        for m in range(n):  # check with the text of its error message (~2 CPU-s per kernel, cold)
+            acc[r, m0 + m] = sums[r, m]
 
 
 @njit(cache=True)

@@ -347,8 +347,9 @@ def _march_block(j0, m, t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, c
     n_t = bc.shape[0]
     n = dx.shape[1]
     temp = np.empty((n, m))
-    for p in range(m):
-        temp[:, p] = t0[j0 + p]
+    for p in range(m):  # loops, not slices: see :func:`reentry.aero.inclination_kernel._tabulated_sums`
+        for i in range(n):
+            temp[i, p] = t0[j0 + p]
     # k, ρc, the tridiagonal c, elimination α β, capacity, 1/m per cell and panel; b scratch (the diagonal)
     k, rc, c, alpha, beta, cap, inv_m, b = np.empty((8, n, m))
     g = np.empty((max(n - 1, 1), m))
@@ -409,7 +410,8 @@ def _march_block(j0, m, t, bc, slope, flux_bc, dx, layer_of, dens, kt, kv, kn, c
             tb[step, j] = temp[n - 1, p]
             qs[step, j] = flux
     for p in range(m):
-        final[j0 + p, :] = temp[:, p]
+        for i in range(n):
+            final[j0 + p, i] = temp[i, p]
 
 
 @njit(cache=True, parallel=True)

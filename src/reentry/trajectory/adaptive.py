@@ -401,7 +401,7 @@ def fly(y0, t_max, output_step, rtol, atol, d, fac, limits, tab):
     n_max = int(t_max / output_step) + 3
     ts, ys, ctl = np.empty(n_max), np.empty((n, n_max)), np.empty((2, n_max))
     K, F, bufs = np.empty((16, n)), np.empty((7, n)), np.empty((5, n))
-    bufs[1] = y0
+    _copy(bufs[1], y0)
     w = law_state(d)
     n_out, code, calls = _fly_loop(
         t_max, output_step, rtol, atol, d, fac, limits, tab, K, F, bufs, w, ts, ys, ctl, np.zeros(2)
@@ -568,7 +568,7 @@ def _profile(y0, t_max, rtol, atol, d, fac, limits, tab):
     n = y0.size
     ts, ys, ctl = np.empty(3), np.empty((n, 3)), np.empty((2, 3))
     K, F, bufs = np.empty((16, n)), np.empty((7, n)), np.empty((5, n))
-    bufs[1] = y0
+    _copy(bufs[1], y0)
     w = law_state(d)
     prof = np.zeros(2 + int(1e6))
     _fly_loop(t_max, t_max, rtol, atol, d, fac, limits, tab, K, F, bufs, w, ts, ys, ctl, prof)
