@@ -176,6 +176,19 @@ def test_dask_workers_give_the_same_records_as_serial(probe, tmp_path):
     assert key(parallel.records) == key(serial.records) and key(parallel.front) == key(serial.front)
 
 
+def test_the_single_objective_ga_is_reproducible_per_seed(tmp_path):
+    """Two runs of the GA with one seed give the same records. pymoo 0.6.2's Gaussian mutation repaired
+    out-of-bounds values with an unseeded generator: the sphere study's runs differed from the second
+    generation on (measured), and the refinement test below failed one clean run in four (0.0433 against
+    0.04 ± 0.002) from a different GA optimum."""
+    study = sphere_study()
+    settings = OptimizerSettings("ga", 40, 6, 2)
+    a = optimize(study, settings, tmp_path / "a.sqlite").records
+    b = optimize(study, settings, tmp_path / "b.sqlite").records
+    assert len(a) == len(b) > 40
+    assert [(r.x, r.objectives) for r in a] == [(r.x, r.objectives) for r in b]
+
+
 def test_single_objective_ga_with_004_settings_and_slsqp_refinement(tmp_path):
     study = sphere_study()
     res = optimize(study, OptimizerSettings("ga", 40, 40, 2), tmp_path / "ga.sqlite")

@@ -21,8 +21,10 @@ from pymoo.algorithms.moo.nsga2 import NSGA2
 from pymoo.algorithms.soo.nonconvex.ga import GA, comp_by_cv_and_fitness
 from pymoo.core.evaluator import Evaluator
 from pymoo.core.problem import Problem
+from pymoo.core.variable import get as pymoo_get
 from pymoo.operators.crossover.sbx import SBX
 from pymoo.operators.mutation.gauss import GaussianMutation
+from pymoo.operators.repair.bounds_repair import repair_random_init
 from pymoo.operators.selection.tournament import TournamentSelection
 from pymoo.problems.static import StaticProblem
 from pymoo.util.nds.non_dominated_sorting import NonDominatedSorting
@@ -89,6 +91,22 @@ def _problem(study: Study) -> Problem:
     )
 
 
+class _SeededGaussianMutation(GaussianMutation):
+    """pymoo's Gaussian mutation (the same draws in the same order) with its bound repair drawn from the
+    algorithm's seeded random state. pymoo 0.6.2's ``mut_gauss`` repairs the values a mutation put out of
+    bounds with an unseeded ``default_rng``, so a GA run with a seed differed from one run to the next (the
+    sphere study's second generation already did, measured)."""
+
+    def _do(self, problem, X, random_state=None, **kwargs):
+        X = X.astype(float)
+        sigma = pymoo_get(self.sigma, size=len(X))
+        mutate = random_state.random(X.shape) < self.get_prob_var(problem, size=len(X))[:, None]
+        scale = sigma[:, None] * (problem.xu - problem.xl)[None, :]
+        Xp = X.copy()
+        Xp[mutate] = random_state.normal(X[mutate], scale[mutate])
+        return repair_random_init(Xp, X, problem.xl, problem.xu, random_state=random_state)
+
+
 def _algorithm(s: OptimizerSettings, n_obj: int):
     if s.algorithm == "nsga2":
         return NSGA2(pop_size=s.population)
@@ -99,7 +117,7 @@ def _algorithm(s: OptimizerSettings, n_obj: int):
         pop_size=s.population,
         selection=TournamentSelection(func_comp=comp_by_cv_and_fitness),
         crossover=SBX(prob=0.8),
-        mutation=GaussianMutation(sigma=0.1),
+        mutation=_SeededGaussianMutation(sigma=0.1),
     )
 
 
