@@ -340,11 +340,10 @@ def test_the_fuselage_depth_ratio_reaches_the_mass_model_and_the_sampled_hulls(m
 
 
 def test_the_wing_station_and_taper_reach_the_sampled_vehicles_and_the_mass_model(models):
-    """``[codesign] wing_station`` and ``wing_taper`` (the family's, not given by 001) are the family's
-    parameters in the sampled vehicles (the wing's centroid moves with the station, by the root's shift)
-    and in the mass model (HASA's wing relation takes the taper, and the exposed area grows with it as
-    b (c_r + c_t)), and they are part of the key the surfaces file is reused by."""
-    from reentry.cases.codesign import _surfaces_key, study_of
+    """``[codesign] wing_station`` and ``wing_taper`` (the family's, not given by 001) reach the sampled
+    vehicles (x_wing moves by the root's shift) and the mass model (HASA's wing relation takes the taper;
+    the area grows as b (c_r + c_t)); every fixed family parameter is in the surfaces file's key."""
+    from reentry.cases.codesign import FAMILY_FIXED, _surfaces_key, study_of
     from reentry.config import load_case
     from reentry.config.trajopt_spec import CodesignSpec
 
@@ -360,9 +359,10 @@ def test_the_wing_station_and_taper_reach_the_sampled_vehicles_and_the_mass_mode
     aft = xv.geometry_samples(shapes, 2, {**fixed, "wing_station": 0.6})[:, x_wing]
     ahead = xv.geometry_samples(shapes, 2, {**fixed, "wing_station": 0.56})[:, x_wing]
     assert np.all(np.abs(aft - ahead - 0.4) < 0.01)  # the root's 0.04 l_f at 10 m (measured 0.401)
-
-    spec = CodesignSpec(wing_station=0.56, wing_taper=0.6)
-    assert _surfaces_key(spec) != _surfaces_key(CodesignSpec())
+    other = {"engine_station": 0.5, "fuselage_depth_ratio": 2.0, "wing_station": 0.5, "wing_taper": 0.5}
+    assert set(other) == set(FAMILY_FIXED)  # each of the fixed family parameters changes the key
+    base = _surfaces_key(CodesignSpec())
+    assert all(_surfaces_key(CodesignSpec(**{k: v})) != base for k, v in other.items())
     case = load_case(STUDY_FILE)
     assert study_of(case).fixed["wing_taper"] == case.codesign.wing_taper
     for name, bad in (("wing_station", 0.3), ("wing_taper", 0.9)):

@@ -133,10 +133,10 @@ def models_of(case: CaseFile, base_dir: str | Path, source: str, progress=None) 
 def _surfaces_key(spec) -> dict:
     """What the sampled vehicles of the response surfaces depend on (a surfaces file of another key is
     sampled anew)."""
-    return {"samples": spec.surface_samples, "seed": spec.surface_seed, "engines": spec.engine_count,
-            "mesh": SURFACE_MESH, "version": xv.SURFACES_VERSION,
-            "engine_station": spec.engine_station, "depth_ratio": spec.fuselage_depth_ratio,
-            "wing_station": spec.wing_station, "wing_taper": spec.wing_taper}  # fmt: skip
+    key = {"samples": spec.surface_samples, "seed": spec.surface_seed, "engines": spec.engine_count,
+           "mesh": SURFACE_MESH, "version": xv.SURFACES_VERSION, **family_fixed(spec)}  # fmt: skip
+    key["depth_ratio"] = key.pop("fuselage_depth_ratio")  # the name files written before carry
+    return key
 
 
 def mesh_masses(study: xv.XVStudy, parameters: dict) -> dict:
